@@ -1,0 +1,38 @@
+# mrpt_rpv: vectorization of MRPT occupancy grid maps by an evolutionary algorithm.
+cmake_minimum_required(VERSION 3.16)
+project(mrpt_rpv VERSION 0.1.0 LANGUAGES CXX)
+
+option(RPV_BUILD_APPS "Build the command-line apps (rpv-convert, ...)" ON)
+option(RPV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RPV_BUILD_BENCH "Build the benchmarks (Google Benchmark, quality bench)" OFF)
+option(RPV_WERROR "Treat compiler warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# One place for the warning flags of every target of ours.
+function(rpv_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(RPV_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+find_package(mrpt-maps 2.5 REQUIRED)
+find_package(mrpt-slam 2.5 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Threads REQUIRED)
+
+add_subdirectory(mrpt_rpv)
+if(RPV_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(RPV_BUILD_TESTS OR RPV_BUILD_BENCH)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# apps added per issue

@@ -1,0 +1,116 @@
+// mrpt_rpv: the options of the vectorizer, an MRPT CLoadableOptions ([RPV]).
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mrpt_rpv
+{
+/** Which fitness and operators the evolution uses. */
+enum class Mode
+{
+	/** The paper exactly: binary image X (p_occ >= occupied_threshold), the
+	 * picture distance of eq. (1)-(2), F = D + line_penalty * len, random
+	 * operators. */
+	Paper,
+	/** The paper's fitness with the weighted picture distance: cells weigh by
+	 * their evidence (unknown cells are not evidence), see distance.h. */
+	Weighted,
+};
+
+std::string toString(Mode m);
+/** Parses "paper" | "weighted"; throws std::invalid_argument otherwise. */
+Mode modeFromString(const std::string& s);
+
+/** All options of vectorize(). Every field is an INI key of section [RPV]
+ * with the same name; the defaults below are those of a default-constructed
+ * object. Call validate() (vectorize() does) to get a std::invalid_argument
+ * naming the first bad key. */
+struct Options : public mrpt::config::CLoadableOptions
+{
+	// --- what to optimize -------------------------------------------------
+	/** paper | weighted. Default: weighted. */
+	Mode mode = Mode::Weighted;
+	/** Cost per line in the fitness F = D + line_penalty * len (the paper's
+	 * 5). */
+	double line_penalty = 5.0;
+	/** Cells with p_occ >= this are the paper's foreground colour
+	 * ("occupied") in paper mode. */
+	double occupied_threshold = 0.65;
+	/** Width of every drawn line, in cells (the paper's thickness). */
+	double line_thickness = 1.0;
+
+	// --- weighted picture distance (mode = weighted) ------------------------
+	/** Cells with |2 p_occ - 1| <= unknown_band carry no evidence (p_occ
+	 * within 0.5 +- unknown_band/2). */
+	double unknown_band = 0.1;
+	/** Cells with |2 p_occ - 1| >= confident_level weigh fully (1); the
+	 * weight grows linearly between unknown_band and confident_level. */
+	double confident_level = 0.8;
+	/** Extra distance (cells) at which a faint occupied cell (weight w)
+	 * appears to the drawing: faint_offset * (1 - w). */
+	double faint_offset = 2.0;
+	/** Weight of a drawn cell over unknown space, relative to a drawn cell
+	 * over known space (0..1). */
+	double unknown_draw_weight = 0.1;
+
+	// --- the evolutionary algorithm (paper, sections 4-5) -------------------
+	/** Seed of the random generator: same seed + options = same result. */
+	uint64_t seed = 1;
+	/** Number of Programs in the population (the paper's 50). */
+	int population_size = 50;
+	/** Programs chosen by roulette selection per generation. */
+	int selection_size = 10;
+	/** Probabilities of the operators, drawn once per generation; must sum
+	 * to 1 (the paper's 0.30 / 0.25 / 0.15 / 0.30). */
+	double p_add = 0.30;
+	double p_delete = 0.25;
+	double p_concat = 0.15;
+	double p_hill = 0.30;
+	/** Hill-climbing: tries per child, and the range (cells) within which
+	 * each end point coordinate moves per try. */
+	int hill_k = 10;
+	double hill_range = 6.0;
+	/** Lines per Program of the initial population: uniform in [min, max]. */
+	int init_min_lines = 1;
+	int init_max_lines = 10;
+
+	// --- stop rules (whichever comes first; 0 disables a rule) --------------
+	/** Stop when the best fitness is below this (the paper's threshold). */
+	double fitness_threshold = 0.0;
+	/** Stop after this many generations. */
+	int64_t max_generations = 20000;
+	/** Stop after this many seconds of wall-clock time. */
+	double max_seconds = 60.0;
+	/** Stop when the best fitness has not improved for this many
+	 * generations. */
+	int64_t stagnation_generations = 5000;
+
+	// --- reporting ----------------------------------------------------------
+	/** At most this many points are kept in Result::trace (the trace is
+	 * thinned by 2 whenever it fills up). */
+	int trace_max_points = 2000;
+
+	/** Reads the keys present in [section]; missing keys keep their value.
+	 * Throws std::invalid_argument for an unknown key in the section or a
+	 * value that does not parse as the key's type (naming the key). */
+	void loadFromConfigFile(
+		const mrpt::config::CConfigFileBase& source,
+		const std::string& section) override;
+	/** Writes every key with a comment (a complete, valid [section]). */
+	void saveToConfigFile(
+		mrpt::config::CConfigFileBase& target,
+		const std::string& section) const override;
+
+	/** Throws std::invalid_argument("<key>: <problem>") if an option is out of
+	 * range or the operator probabilities do not sum to 1. */
+	void validate() const;
+
+	/** The INI keys, in the order saveToConfigFile() writes them. */
+	static const std::vector<std::string>& keys();
+};
+
+}  // namespace mrpt_rpv

@@ -1,0 +1,31 @@
+#include <mrpt_rpv/result.h>
+
+#include <cstdio>
+
+namespace mrpt_rpv
+{
+std::string toString(StopReason r)
+{
+	switch (r)
+	{
+		case StopReason::FitnessThreshold: return "fitness_threshold";
+		case StopReason::MaxGenerations: return "max_generations";
+		case StopReason::MaxSeconds: return "max_seconds";
+		case StopReason::Stagnation: return "stagnation";
+		case StopReason::Cancelled: return "cancelled";
+		case StopReason::NothingToDo: return "nothing_to_do";
+	}
+	return "?";
+}
+
+std::string Result::summary() const
+{
+	char buf[256];
+	std::snprintf(buf, sizeof(buf),
+		"%zu segments, fitness %.4f, %lld generations, %.2f s (%s)",
+		segments.size(), best_fitness, static_cast<long long>(generations),
+		elapsed_s, toString(stop_reason).c_str());
+	return buf;
+}
+
+}  // namespace mrpt_rpv
