@@ -32,6 +32,10 @@ set_target_properties(mrpt_rpv PROPERTIES
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 rpv_set_warnings(mrpt_rpv)
 
+# The I/O library (map loaders, vector-map readers and writers), kept out of
+# the core: target mrpt_rpv_io, alias mrpt_rpv::io.
+include(${CMAKE_CURRENT_SOURCE_DIR}/io.cmake OPTIONAL)
+
 # --- install + package config (find_package(mrpt_rpv)) ---------------------
 install(TARGETS mrpt_rpv EXPORT mrpt_rpv-targets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

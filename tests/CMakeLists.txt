@@ -29,3 +29,10 @@ foreach(mode build-tree install)
             ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode})
   set_tests_properties(consumer_${mode} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# Tests and tools of the other parts, each in its own folder.
+foreach(sub io apps bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
