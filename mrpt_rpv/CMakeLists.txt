@@ -6,7 +6,10 @@ configure_file(cmake/version.h.in
   ${CMAKE_CURRENT_BINARY_DIR}/include/mrpt_rpv/version.h @ONLY)
 
 add_library(mrpt_rpv
+  src/coverage.cpp
   src/distance.cpp
+  src/enhanced.cpp
+  src/enhanced_ops.cpp
   src/geometry.cpp
   src/metrics.cpp
   src/operators.cpp

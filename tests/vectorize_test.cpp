@@ -19,9 +19,11 @@ mrpt::maps::COccupancyGridMap2D lMap()
 	for (int y = 8; y < 26; y++) rpv_test::setOcc(g, 5, y, 1.0f);
 	return g;
 }
+// The paper's algorithm (weighted picture distance) with a small budget.
 Options quick()
 {
 	Options o;
+	o.mode = Mode::Weighted;
 	o.line_penalty = 1;
 	o.max_generations = 1500;
 	o.max_seconds = 0;

@@ -106,8 +106,8 @@ TEST(WeightedDistance, UnknownRegionsAttractNoLines)
 	const auto r = room();
 	for (int y = 0; y < 40; y++)
 		for (int x = 0; x < 60; x++) g.setCell(x, y, r.getCell(x, y));
-	const Options weighted;	 // the default mode is weighted
-	ASSERT_EQ(weighted.mode, Mode::Weighted);
+	Options weighted;
+	weighted.mode = Mode::Weighted;
 	const Evidence e = evidenceFor(g, weighted);
 	for (int y = 0; y < 40; y++)
 		for (int x = 61; x < 120; x++)
@@ -120,7 +120,7 @@ TEST(WeightedDistance, UnknownRegionsAttractNoLines)
 	with.lines.push_back(rpv_test::line(80, 5, 110, 30));
 	EXPECT_GE(D(e, with), D(e, roomWalls()) - 1e-9);
 
-	Options o;
+	Options o = weighted;
 	o.line_penalty = 0.5;
 	o.max_generations = 4000;
 	o.seed = 3;

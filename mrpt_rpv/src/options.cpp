@@ -15,6 +15,7 @@ std::string toString(Mode m)
 	{
 		case Mode::Paper: return "paper";
 		case Mode::Weighted: return "weighted";
+		case Mode::Enhanced: return "enhanced";
 	}
 	return "?";
 }
@@ -23,8 +24,9 @@ Mode modeFromString(const std::string& s)
 {
 	if (s == "paper") return Mode::Paper;
 	if (s == "weighted") return Mode::Weighted;
+	if (s == "enhanced") return Mode::Enhanced;
 	throw std::invalid_argument(
-		"mode: '" + s + "' is not one of: paper, weighted");
+		"mode: '" + s + "' is not one of: paper, weighted, enhanced");
 }
 
 namespace
@@ -115,14 +117,41 @@ KeyDef def(const char* name, T Options::*member, const char* doc)
 const std::vector<KeyDef>& keyDefs()
 {
 	static const std::vector<KeyDef> defs = {
-		def("mode", &Options::mode, "paper | weighted"),
-		def("line_penalty", &Options::line_penalty, "fitness cost per line (paper: 5)"),
-		def("occupied_threshold", &Options::occupied_threshold, "paper mode: p_occ >= this is occupied"),
+		def("mode", &Options::mode, "paper | weighted | enhanced"),
+		def("line_penalty", &Options::line_penalty, "paper/weighted: fitness cost per line (paper: 5)"),
+		def("occupied_threshold", &Options::occupied_threshold, "p_occ >= this is a wall cell"),
 		def("line_thickness", &Options::line_thickness, "drawn line width, cells"),
 		def("unknown_band", &Options::unknown_band, "weighted: |2p-1| <= this is unknown (weight 0)"),
 		def("confident_level", &Options::confident_level, "weighted: |2p-1| >= this weighs 1"),
 		def("faint_offset", &Options::faint_offset, "weighted: extra distance of a faint cell, cells"),
 		def("unknown_draw_weight", &Options::unknown_draw_weight, "weighted: cost of drawing over unknown, 0..1"),
+		def("line_cost", &Options::line_cost, "enhanced: cost of a line, cells of wall evidence"),
+		def("cover_inner", &Options::cover_inner, "enhanced: wall cell explained within this, cells"),
+		def("cover_outer", &Options::cover_outer, "enhanced: wall cell unexplained beyond this, cells"),
+		def("precision_weight", &Options::precision_weight, "enhanced: cost per cell of line off the walls"),
+		def("precision_inner", &Options::precision_inner, "enhanced: line point free within this of a wall, cells"),
+		def("precision_outer", &Options::precision_outer, "enhanced: line point costs fully beyond this, cells"),
+		def("unknown_line_weight", &Options::unknown_line_weight, "enhanced: line cost factor over unknown space"),
+		def("evidence_floor", &Options::evidence_floor, "enhanced: weight of a barely-occupied wall cell"),
+		def("gap_cells", &Options::gap_cells, "enhanced: gaps bridged by one line, cells"),
+		def("merge_angle_deg", &Options::merge_angle_deg, "enhanced: max angle between merged lines, deg"),
+		def("snap_cells", &Options::snap_cells, "enhanced: end point snap distance, cells"),
+		def("mix_add", &Options::mix_add, "enhanced: probability of random line addition"),
+		def("mix_delete", &Options::mix_delete, "enhanced: probability of line deletion"),
+		def("mix_concat", &Options::mix_concat, "enhanced: probability of concatenation"),
+		def("mix_hill", &Options::mix_hill, "enhanced: probability of hill-climbing"),
+		def("mix_propose", &Options::mix_propose, "enhanced: probability of a data-driven line proposal"),
+		def("mix_merge", &Options::mix_merge, "enhanced: probability of merging collinear lines"),
+		def("mix_split", &Options::mix_split, "enhanced: probability of splitting a line at a gap"),
+		def("mix_snap", &Options::mix_snap, "enhanced: probability of snapping an end point"),
+		def("mix_polish", &Options::mix_polish, "enhanced: probability of a least-squares refit"),
+		def("tile_size", &Options::tile_size, "enhanced: tile side, cells"),
+		def("tile_margin", &Options::tile_margin, "enhanced: tile overlap, cells"),
+		def("tile_population", &Options::tile_population, "enhanced: Programs per tile"),
+		def("tile_selection", &Options::tile_selection, "enhanced: Programs selected per tile generation"),
+		def("tile_generations", &Options::tile_generations, "enhanced: base generations per tile"),
+		def("tile_stagnation", &Options::tile_stagnation, "enhanced: tile stops after this many stale generations"),
+		def("threads", &Options::threads, "worker threads (0 = all cores)"),
 		def("seed", &Options::seed, "random seed (same seed = same result)"),
 		def("population_size", &Options::population_size, "Programs in the population (paper: 50)"),
 		def("selection_size", &Options::selection_size, "Programs selected per generation"),
@@ -212,6 +241,34 @@ void Options::validate() const
 	require(max_generations > 0 || max_seconds > 0 || stagnation_generations > 0 || fitness_threshold > 0,
 		"max_generations", "no stop rule: set max_generations, max_seconds, stagnation_generations or fitness_threshold");
 	require(trace_max_points >= 2, "trace_max_points", "must be >= 2");
+	require(finite(line_cost) && line_cost >= 0, "line_cost", "must be >= 0");
+	require(cover_inner >= 0 && cover_inner <= 50, "cover_inner", "must be in [0, 50] cells");
+	require(cover_outer > cover_inner && cover_outer <= 50, "cover_outer", "must be in (cover_inner, 50] cells");
+	require(finite(precision_weight) && precision_weight >= 0, "precision_weight", "must be >= 0");
+	require(precision_inner >= 0 && precision_inner <= 50, "precision_inner", "must be in [0, 50] cells");
+	require(precision_outer > precision_inner && precision_outer <= 50, "precision_outer", "must be in (precision_inner, 50] cells");
+	require(unknown_line_weight >= 0 && unknown_line_weight <= 1, "unknown_line_weight", "must be in [0, 1]");
+	require(evidence_floor >= 0 && evidence_floor <= 1, "evidence_floor", "must be in [0, 1]");
+	require(gap_cells >= 0 && gap_cells <= 1000, "gap_cells", "must be in [0, 1000]");
+	require(merge_angle_deg >= 0 && merge_angle_deg <= 45, "merge_angle_deg", "must be in [0, 45]");
+	require(snap_cells >= 0 && snap_cells <= 100, "snap_cells", "must be in [0, 100]");
+	const std::pair<double, const char*> mix[] = {{mix_add, "mix_add"}, {mix_delete, "mix_delete"},
+		{mix_concat, "mix_concat"}, {mix_hill, "mix_hill"}, {mix_propose, "mix_propose"},
+		{mix_merge, "mix_merge"}, {mix_split, "mix_split"}, {mix_snap, "mix_snap"}, {mix_polish, "mix_polish"}};
+	double mix_sum = 0;
+	for (auto [p, k] : mix)
+	{
+		require(p >= 0 && p <= 1, k, "must be a probability in [0, 1]");
+		mix_sum += p;
+	}
+	require(std::abs(mix_sum - 1.0) <= 1e-6, "mix_propose", "the nine mix_* probabilities must sum to 1 (is " + format(mix_sum) + ")");
+	require(tile_size >= 8 && tile_size <= 100000, "tile_size", "must be in [8, 100000] cells");
+	require(tile_margin >= 0 && tile_margin <= tile_size, "tile_margin", "must be in [0, tile_size]");
+	require(tile_population >= 2 && tile_population <= 10000, "tile_population", "must be in [2, 10000]");
+	require(tile_selection >= 1 && tile_selection <= 10000, "tile_selection", "must be in [1, 10000]");
+	require(tile_generations >= 0, "tile_generations", "must be >= 0");
+	require(tile_stagnation >= 0, "tile_stagnation", "must be >= 0");
+	require(threads >= 0 && threads <= 1024, "threads", "must be in [0, 1024]");
 }
 
 }  // namespace mrpt_rpv

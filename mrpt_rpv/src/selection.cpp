@@ -36,19 +36,34 @@ std::vector<size_t> rouletteSelect(
 	return out;
 }
 
-void inverseRouletteRemove(Population& pop, size_t n, Rng& rng)
+std::vector<size_t> inverseRouletteVictims(const std::vector<double>& fitness, size_t n, Rng& rng)
 {
-	for (size_t k = 0; k < n && pop.size() > 1; k++)
+	std::vector<size_t> alive(fitness.size()), victims;
+	for (size_t i = 0; i < alive.size(); i++) alive[i] = i;
+	for (size_t k = 0; k < n && alive.size() > 1; k++)
 	{
-		const double best = pop[bestIndex(pop)].fitness;
-		std::vector<double> w(pop.size());
-		for (size_t i = 0; i < w.size(); i++) w[i] = pop[i].fitness - best;
+		size_t best = 0;
+		for (size_t i = 1; i < alive.size(); i++)
+			if (fitness[alive[i]] < fitness[alive[best]]) best = i;
+		std::vector<double> w(alive.size());
+		for (size_t i = 0; i < w.size(); i++) w[i] = fitness[alive[i]] - fitness[alive[best]];
 		const double sum = std::accumulate(w.begin(), w.end(), 0.0);
 		size_t victim = spin(w, sum, rng);
 		// All equal: uniform, but never the first best (elitism).
-		if (!(sum > 0) && victim == bestIndex(pop)) victim = (victim + 1) % pop.size();
-		pop.erase(pop.begin() + long(victim));
+		if (!(sum > 0) && victim == best) victim = (victim + 1) % alive.size();
+		victims.push_back(alive[victim]);
+		alive.erase(alive.begin() + long(victim));
 	}
+	return victims;
+}
+
+void inverseRouletteRemove(Population& pop, size_t n, Rng& rng)
+{
+	std::vector<double> f(pop.size());
+	for (size_t i = 0; i < f.size(); i++) f[i] = pop[i].fitness;
+	std::vector<size_t> victims = inverseRouletteVictims(f, n, rng);
+	std::sort(victims.rbegin(), victims.rend());
+	for (size_t v : victims) pop.erase(pop.begin() + long(v));
 }
 
 size_t bestIndex(const Population& pop)

@@ -105,6 +105,7 @@ Evidence evidenceFor(const COccupancyGridMap2D& grid, const Options& o)
 		case Mode::Paper:
 			return binaryEvidence(occupiedMask(grid, o.occupied_threshold));
 		case Mode::Weighted:
+		case Mode::Enhanced:
 			return weightedEvidence(grid, o.unknown_band, o.confident_level);
 	}
 	return {};

@@ -1,9 +1,12 @@
 // The driver: the paper's algorithm Vectorize(Image, Threshold) of section 5.
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt_rpv/distance.h>
+#include <mrpt_rpv/enhanced.h>
 #include <mrpt_rpv/operators.h>
 #include <mrpt_rpv/selection.h>
 #include <mrpt_rpv/vectorize.h>
+
+#include "trace.h"
 
 #include <algorithm>
 #include <chrono>
@@ -19,43 +22,6 @@ double secondsSince(Clock::time_point t0)
 {
 	return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-/** Keeps at most `cap` points by thinning by 2 whenever full. */
-class TraceRecorder
-{
-   public:
-	explicit TraceRecorder(size_t cap) : m_cap(cap) {}
-	void record(const TracePoint& p)
-	{
-		m_last = p;
-		if (p.generation % m_stride != 0) return;
-		if (m_points.size() >= m_cap)
-		{
-			std::vector<TracePoint> kept;
-			for (size_t i = 0; i < m_points.size(); i += 2) kept.push_back(m_points[i]);
-			m_points.swap(kept);
-			m_stride *= 2;
-			if (p.generation % m_stride != 0) return;
-		}
-		m_points.push_back(p);
-	}
-	std::vector<TracePoint> finish() const
-	{
-		std::vector<TracePoint> out = m_points;
-		if (out.empty() || out.back().generation != m_last.generation)
-		{
-			if (out.size() >= m_cap) out.pop_back();
-			out.push_back(m_last);
-		}
-		return out;
-	}
-
-   private:
-	size_t m_cap;
-	int64_t m_stride = 1;
-	std::vector<TracePoint> m_points;
-	TracePoint m_last;
-};
 
 /** The population and the paper's operators on it, for one fitness. */
 class Evolution
@@ -191,6 +157,7 @@ Result vectorize(
 	const ProgressCallback& progress)
 {
 	options.validate();
+	if (options.mode == Mode::Enhanced) return vectorizeEnhanced(grid, options, progress);
 	const auto t0 = Clock::now();
 	Result r;
 	r.frame = GridFrame::FromGrid(grid);

@@ -23,5 +23,5 @@ int main()
 	});
 	const mrpt_rpv::Quality q = mrpt_rpv::evaluateQuality(grid, r.segments);
 	std::cout << "mrpt_rpv " << MRPT_RPV_VERSION_STRING << ": " << r.summary() << ", F1 " << q.f1 << "\n";
-	return (r.generations == 300 && calls == 300 && !r.segments.empty() && q.f1 > 0.5) ? 0 : 1;
+	return (r.generations > 0 && calls >= 1 && !r.segments.empty() && q.f1 > 0.9) ? 0 : 1;
 }

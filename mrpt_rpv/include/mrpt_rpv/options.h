@@ -19,10 +19,15 @@ enum class Mode
 	/** The paper's fitness with the weighted picture distance: cells weigh by
 	 * their evidence (unknown cells are not evidence), see distance.h. */
 	Weighted,
+	/** Beyond the paper (the default): the scale-aware coverage fitness
+	 * (coverage.h), data-driven operators next to the paper's four, and the
+	 * map split into overlapping tiles evolved in parallel, then stitched. */
+	Enhanced,
 };
 
 std::string toString(Mode m);
-/** Parses "paper" | "weighted"; throws std::invalid_argument otherwise. */
+/** Parses "paper" | "weighted" | "enhanced"; throws std::invalid_argument
+ * otherwise. */
 Mode modeFromString(const std::string& s);
 
 /** All options of vectorize(). Every field is an INI key of section [RPV]
@@ -32,13 +37,13 @@ Mode modeFromString(const std::string& s);
 struct Options : public mrpt::config::CLoadableOptions
 {
 	// --- what to optimize -------------------------------------------------
-	/** paper | weighted. Default: weighted. */
-	Mode mode = Mode::Weighted;
-	/** Cost per line in the fitness F = D + line_penalty * len (the paper's
-	 * 5). */
+	/** paper | weighted | enhanced. Default: enhanced. */
+	Mode mode = Mode::Enhanced;
+	/** Paper and weighted modes: cost per line in the fitness
+	 * F = D + line_penalty * len (the paper's 5; D is a mean distance, cells). */
 	double line_penalty = 5.0;
-	/** Cells with p_occ >= this are the paper's foreground colour
-	 * ("occupied") in paper mode. */
+	/** Cells with p_occ >= this are the walls: the paper's foreground colour
+	 * in paper mode, the evidence E of the enhanced mode. */
 	double occupied_threshold = 0.65;
 	/** Width of every drawn line, in cells (the paper's thickness). */
 	double line_thickness = 1.0;
@@ -56,6 +61,66 @@ struct Options : public mrpt::config::CLoadableOptions
 	/** Weight of a drawn cell over unknown space, relative to a drawn cell
 	 * over known space (0..1). */
 	double unknown_draw_weight = 0.1;
+
+	// --- enhanced mode: the coverage fitness (coverage.h) ---------------------
+	/** Cost of one line, in cells of full-weight wall evidence: a line must
+	 * explain more wall than this to pay for itself. Larger = fewer, longer
+	 * segments; smaller = more detail (pillars, clutter). */
+	double line_cost = 6.0;
+	/** A wall cell within cover_inner cells of a line is explained; beyond
+	 * cover_outer it is not; linear in between. */
+	double cover_inner = 1.0;
+	double cover_outer = 2.5;
+	/** Weight of line length drawn away from the walls, per cell of length. */
+	double precision_weight = 3.0;
+	/** A point of a line within precision_inner cells of a wall cell costs
+	 * nothing, beyond precision_outer it costs fully; linear in between. */
+	double precision_inner = 1.5;
+	double precision_outer = 2.5;
+	/** Cost factor of line length over unknown space (known space: 1). */
+	double unknown_line_weight = 0.3;
+	/** Weight of a barely-occupied wall cell (p_occ = occupied_threshold)
+	 * relative to a certain one (1); grows with the evidence weight. */
+	double evidence_floor = 0.5;
+
+	// --- enhanced mode: data-driven operators --------------------------------
+	/** Gaps along a wall up to this many cells are bridged by one line. */
+	double gap_cells = 3.0;
+	/** Lines closer than this in direction (degrees) may merge. */
+	double merge_angle_deg = 6.0;
+	/** An end point moves to a neighbour's intersection within this many
+	 * cells (corners and junctions). */
+	double snap_cells = 3.0;
+	/** Operator mix of the enhanced mode, drawn once per generation (sum 1):
+	 * the paper's four, then propose (fit a line to uncovered wall cells),
+	 * merge (two collinear neighbours into one), split (a line at its largest
+	 * gap), snap (an end point to a corner/junction), polish (least-squares
+	 * refit of a line to the cells it explains). */
+	double mix_add = 0.02;
+	double mix_delete = 0.12;
+	double mix_concat = 0.02;
+	double mix_hill = 0.12;
+	double mix_propose = 0.24;
+	double mix_merge = 0.14;
+	double mix_split = 0.06;
+	double mix_snap = 0.10;
+	double mix_polish = 0.18;
+
+	// --- enhanced mode: tiles and their evolution ----------------------------
+	/** Side of the square tiles the map is split into, cells. */
+	int tile_size = 96;
+	/** Overlap: each tile also sees this many cells around it. */
+	int tile_margin = 12;
+	/** Programs per tile population, and selected per generation. */
+	int tile_population = 10;
+	int tile_selection = 4;
+	/** Generations per tile: tile_generations + (wall cells of the tile) /
+	 * 4, stopping earlier after tile_stagnation generations without
+	 * improvement. */
+	int tile_generations = 150;
+	int tile_stagnation = 60;
+	/** Worker threads (0 = all cores). Results do not depend on it. */
+	int threads = 0;
 
 	// --- the evolutionary algorithm (paper, sections 4-5) -------------------
 	/** Seed of the random generator: same seed + options = same result. */

@@ -19,6 +19,10 @@ std::vector<size_t> rouletteSelect(
  * are equal). */
 void inverseRouletteRemove(Population& population, size_t n, Rng& rng);
 
+/** The same removal on a list of fitness values: the indices (into
+ * `fitness`) of the removed individuals, in the order of removal. */
+std::vector<size_t> inverseRouletteVictims(const std::vector<double>& fitness, size_t n, Rng& rng);
+
 /** Index of the individual with the lowest fitness (first on ties). */
 size_t bestIndex(const Population& population);
 

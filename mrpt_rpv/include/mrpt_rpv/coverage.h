@@ -1,0 +1,184 @@
+// mrpt_rpv: the scale-aware fitness of the enhanced mode.
+//
+// The paper's fitness F = D + 5 len divides the picture distance by the number
+// of pixels (D is a mean of a few cells) but charges each line a constant, so
+// on a map with hundreds of walls the empty Program wins. The coverage
+// fitness keeps the paper's two directions and its cost per line, but counts
+// instead of averaging, so that every term grows with the amount of wall:
+//
+//   F(P) = sum_{c in E} w(c) rho_c(d(c, P))                 walls not drawn
+//        + mu sum_{l in P} int_l m(q) rho_p(e(q)) dq        drawing off the walls
+//        + lambda |P|                                       cost per line
+//
+// E = cells with p_occ >= occupied_threshold, w(c) in [floor, 1] their
+// evidence weight, d the Euclidean distance (cells) from the cell centre to the
+// nearest line, e(q) the distance from a point of a line to the nearest cell
+// of E, m(q) = 1 over known space and unknown_line_weight over unknown space,
+// and rho_c, rho_p ramps from 0 (within `inner`) to 1 (beyond `outer`).
+//
+// Scale: the empty Program costs W_E = sum w(c). The true walls cost about
+// lambda n_walls (every wall cell covered, every line on a wall), so they win
+// whenever lambda < W_E / n_walls, i.e. when a wall holds on average more
+// evidence than lambda cells: independent of the map's size, and of its
+// resolution once lambda is below the evidence of the shortest walls of
+// interest (see Options::line_cost).
+#pragma once
+
+#include <mrpt_rpv/types.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace mrpt::maps
+{
+class COccupancyGridMap2D;
+}
+
+namespace mrpt_rpv
+{
+struct Options;
+
+/** A cell of E: its centre (global cell coordinates) and evidence weight. */
+struct EvidenceCell
+{
+	float u = 0, v = 0, w = 0;
+};
+
+/** An axis-aligned rectangle of cells [x0, x1) x [y0, y1). */
+struct CellRect
+{
+	int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+	int width() const { return x1 - x0; }
+	int height() const { return y1 - y0; }
+	bool empty() const { return x1 <= x0 || y1 <= y0; }
+	bool contains(double u, double v) const
+	{
+		return u >= x0 - 0.5 && u < x1 - 0.5 && v >= y0 - 0.5 && v < y1 - 0.5;
+	}
+};
+
+/** The parameters of the coverage fitness (from Options). */
+struct CoverageParams
+{
+	double line_cost = 6.0;	 //!< lambda, in cells of full-weight evidence
+	double cover_inner = 1.0;  //!< rho_c = 0 within this distance (cells)
+	double cover_outer = 2.5;  //!< rho_c = 1 beyond this distance
+	double precision_weight = 3.0;	//!< mu
+	double precision_inner = 1.5;  //!< rho_p = 0 within this distance
+	double precision_outer = 2.5;  //!< rho_p = 1 beyond this distance
+	double unknown_line_weight = 0.3;  //!< m(q) over unknown space
+	double sample_step = 1.0;  //!< spacing of the points of a line, cells
+
+	static CoverageParams FromOptions(const Options& o);
+	/** rho_c(d). */
+	double coverCost(double d) const
+	{
+		if (d <= cover_inner) return 0;
+		if (d >= cover_outer) return 1;
+		return (d - cover_inner) / (cover_outer - cover_inner);
+	}
+	double precisionCost(double e) const
+	{
+		if (e <= precision_inner) return 0;
+		if (e >= precision_outer) return 1;
+		return (e - precision_inner) / (precision_outer - precision_inner);
+	}
+};
+
+/** The grid as the enhanced mode sees it, built once per map: the cells of E
+ * with their weights, the distance from every cell to E, and the cost factor
+ * m of drawing over each cell. Arrays cover the region of interest (the
+ * bounding box of the known cells), not the whole grid. Read-only after
+ * construction: shared by all tiles and threads. */
+class EvidenceMap
+{
+   public:
+	EvidenceMap(const mrpt::maps::COccupancyGridMap2D& grid, const Options& o);
+	/** From explicit per-cell p_occ (row-major W x H), for tests. */
+	EvidenceMap(const std::vector<float>& p_occ, int width, int height, const Options& o);
+
+	int gridWidth() const { return m_w; }
+	int gridHeight() const { return m_h; }
+	/** Bounding box of the known cells (empty if none). */
+	const CellRect& roi() const { return m_roi; }
+	/** All cells of E, row by row. */
+	const std::vector<EvidenceCell>& cells() const { return m_cells; }
+	double totalWeight() const { return m_total_weight; }
+
+	/** Distance (cells) from (u, v) to the nearest centre of a cell of E,
+	 * bilinear between cell centres; large outside the region of interest. */
+	float distanceToEvidence(double u, double v) const;
+	/** m(q) at the cell containing (u, v). */
+	float drawCost(double u, double v) const;
+	/** Cells of E inside `r` (global coordinates). */
+	std::vector<EvidenceCell> cellsIn(const CellRect& r) const;
+	/** Weight of the cell (cx, cy) if it is in E, else 0. */
+	float weightAt(int cx, int cy) const;
+
+   private:
+	void build(const std::vector<float>& p_occ, const Options& o);
+	int m_w = 0, m_h = 0;
+	CellRect m_roi;
+	std::vector<EvidenceCell> m_cells;
+	std::vector<int32_t> m_row_start;  //!< first cell of each ROI row in m_cells
+	std::vector<float> m_edt;  //!< over the ROI
+	std::vector<uint8_t> m_known;  //!< over the ROI
+	std::vector<float> m_weight;  //!< over the ROI, 0 outside E
+	double m_total_weight = 0;
+	float m_unknown_cost = 0.3f;
+	size_t roiIndex(int cx, int cy) const
+	{
+		return size_t(cx - m_roi.x0) + size_t(cy - m_roi.y0) * size_t(m_roi.width());
+	}
+};
+
+/** Euclidean distance from (u, v) to the segment l (cells). */
+double distanceToLine(double u, double v, const Line& l);
+
+/** Coverage fitness of Programs over the cells of one region (a tile, or the
+ * whole map), with incremental evaluation of edits. */
+class CoverageProblem
+{
+   public:
+	CoverageProblem(const EvidenceMap& map, std::vector<EvidenceCell> cells, const CoverageParams& p);
+
+	const std::vector<EvidenceCell>& cells() const { return m_cells; }
+	const CoverageParams& params() const { return m_p; }
+	const EvidenceMap& map() const { return m_map; }
+
+	/** The drawing-off-the-walls term of one line: mu int m rho_p. */
+	double lineCost(const Line& l) const;
+
+	/** A Program with its evaluation state: per cell the distance to the
+	 * nearest line (capped at cover_outer) and that line's index (-1 if
+	 * none within cover_outer), per line its lineCost(). */
+	struct State
+	{
+		Program program;
+		std::vector<float> dist;
+		std::vector<int32_t> nearest;
+		std::vector<double> line_costs;
+		double uncovered = 0;  //!< sum w rho_c
+		double off_walls = 0;  //!< sum of line_costs
+		double fitness = 0;	 //!< uncovered + off_walls + lambda n
+	};
+
+	/** Full evaluation from scratch. */
+	State evaluate(const Program& p) const;
+	/** The state of `parent` without the lines `removed` (indices, any
+	 * order) and with `added` appended; equal to evaluate() of that Program
+	 * (up to rounding in the sums), at the cost of the changed lines only. */
+	State edit(const State& parent, std::vector<size_t> removed, const std::vector<Line>& added) const;
+
+	/** Indices of the cells whose nearest line is `line` in `s`. */
+	std::vector<size_t> support(const State& s, size_t line) const;
+
+   private:
+	void addLine(State& s, const Line& l, int32_t index) const;
+	void finish(State& s) const;
+	const EvidenceMap& m_map;
+	std::vector<EvidenceCell> m_cells;
+	CoverageParams m_p;
+};
+
+}  // namespace mrpt_rpv

@@ -1,0 +1,93 @@
+// mrpt_rpv: the enhanced mode, beyond the paper. Data-driven operators on the
+// coverage fitness (coverage.h), the evolution of one tile, and the whole map
+// as overlapping tiles evolved in parallel and stitched.
+#pragma once
+
+#include <mrpt_rpv/coverage.h>
+#include <mrpt_rpv/operators.h>
+#include <mrpt_rpv/rng.h>
+#include <mrpt_rpv/vectorize.h>
+
+#include <atomic>
+#include <optional>
+
+namespace mrpt_rpv
+{
+/** The geometric parameters of the data-driven operators. */
+struct FitParams
+{
+	double band = 1.5;	//!< lateral half-width of a wall's inlier band, cells
+	double gap = 3.0;  //!< bridged gap along a wall, cells
+	double merge_angle_rad = 0.105;
+	double snap = 3.0;
+	double seed_radius = 6.0;  //!< neighbourhood that sets a proposal's direction
+
+	static FitParams FromOptions(const Options& o);
+};
+
+/** Weighted total least squares: the line through the weighted centroid of
+ * the cells along their principal axis, cut to the extent of their
+ * projections. nullopt for fewer than 2 cells or no extent. */
+std::optional<Line> fitSegment(const std::vector<EvidenceCell>& cells);
+
+/** Fast neighbourhood queries over the cells of a CoverageProblem. */
+class CellIndex
+{
+   public:
+	explicit CellIndex(const std::vector<EvidenceCell>& cells);
+	/** Indices of the cells whose centre lies in [u0,u1] x [v0,v1]. */
+	void query(double u0, double v0, double u1, double v1, std::vector<size_t>& out) const;
+
+   private:
+	int m_x0 = 0, m_y0 = 0, m_w = 0, m_h = 0;
+	std::vector<int32_t> m_at;	//!< cell index per grid position, -1 if none
+};
+
+/** Everything the enhanced operators need about their problem. */
+struct EnhancedContext
+{
+	const CoverageProblem& problem;
+	const CellIndex& index;
+	FitParams fit;
+	OperatorContext paper;	//!< for the paper's operators (grid bounds)
+	CellRect bounds;  //!< end points stay inside (cell centres hull)
+};
+
+/** A new line fitted to the wall through cell `seed` of the problem: the
+ * direction that best explains the seed's neighbourhood, grown along the
+ * wall across gaps up to fit.gap, refitted by least squares. */
+std::optional<Line> growLine(const EnhancedContext& ctx, size_t seed);
+
+/** The enhanced operators. Each returns the child's state (built with
+ * CoverageProblem::edit, parents untouched), or nullopt when it does not
+ * apply (e.g. nothing to merge). */
+using State = CoverageProblem::State;
+std::optional<State> opPropose(const EnhancedContext& ctx, const State& s, Rng& rng);
+std::optional<State> opDeleteLine(const EnhancedContext& ctx, const State& s, Rng& rng);
+std::optional<State> opMerge(const EnhancedContext& ctx, const State& s, Rng& rng);
+std::optional<State> opSplit(const EnhancedContext& ctx, const State& s, Rng& rng);
+std::optional<State> opSnap(const EnhancedContext& ctx, const State& s, Rng& rng);
+std::optional<State> opPolish(const EnhancedContext& ctx, const State& s, Rng& rng);
+std::optional<State> opHill(const EnhancedContext& ctx, const State& s, Rng& rng);
+std::optional<State> opAddRandom(const EnhancedContext& ctx, const State& s, Rng& rng);
+
+/** A first Program for a problem: proposals on uncovered cells (the heaviest
+ * first, or in random order with `rng`), each kept if it lowers the fitness. */
+State greedyCover(const EnhancedContext& ctx, Rng* rng);
+
+/** The evolution of one tile; the best state found. */
+struct TileOutcome
+{
+	State best;
+	int64_t generations = 0;
+	int64_t evaluations = 0;
+	double initial_fitness = 0;	 //!< of the empty Program
+};
+TileOutcome evolveTile(
+	const EnhancedContext& ctx, const Options& o, uint64_t seed, const std::atomic<bool>& stop);
+
+/** vectorize() for Mode::Enhanced. */
+Result vectorizeEnhanced(
+	const mrpt::maps::COccupancyGridMap2D& grid, const Options& options, const ProgressCallback& progress);
+
+}  // namespace mrpt_rpv

@@ -1,0 +1,33 @@
+// mrpt_rpv::io: atomic writes. Every writer of the library goes through
+// writeAtomically(): the output appears complete under its name, or not at
+// all.
+#pragma once
+
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace mrpt_rpv::io
+{
+/** Writes `path` atomically: creates a temporary file in the same folder
+ * (hidden, same extension, so writers that choose the format by extension
+ * work), calls `write(temp_path)` to fill it, flushes it to disk and renames
+ * it over `path`. If `write` throws or the rename fails, the temporary file
+ * is removed and the exception propagates (as OutputError for file system
+ * failures); `path` is then left as it was. The parent folder must exist
+ * (see prepareOutputFolder()). */
+void writeAtomically(
+	const std::string& path,
+	const std::function<void(const std::string& temp_path)>& write);
+
+/** writeAtomically() for text: `write` fills a stream; a stream failure
+ * (e.g. disk full) is an OutputError. */
+void writeTextAtomically(
+	const std::string& path, const std::function<void(std::ostream&)>& write);
+
+/** Creates the folder of `path` if needed (like mkdir -p) and checks that a
+ * file can be created in it. Throws OutputError naming the folder and the
+ * reason. Call it for every output before any long computation. */
+void prepareOutputFolder(const std::string& path);
+
+}  // namespace mrpt_rpv::io

@@ -1,0 +1,75 @@
+// mrpt_rpv::io: every output format, chosen by the extension of its path.
+#pragma once
+
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/math/TSegment2D.h>
+#include <mrpt_rpv/io/frame.h>
+#include <mrpt_rpv/io/map_loader.h>
+#include <mrpt_rpv/metrics.h>
+#include <mrpt_rpv/options.h>
+#include <mrpt_rpv/result.h>
+
+#include <string>
+#include <vector>
+
+namespace mrpt_rpv::io
+{
+/** The output formats. */
+enum class OutputFormat
+{
+	Csv,  //!< .csv: x1,y1,x2,y2 (metres) with a header comment
+	GeoJson,  //!< .geojson: FeatureCollection of LineStrings
+	Svg,  //!< .svg: the grid picture with the segments over it, metres
+	Png,  //!< .png: the same overlay as a raster picture, north up
+	Dxf,  //!< .dxf: AutoCAD R12 LINE entities, metres
+	Scene,	//!< .3Dscene: MRPT COpenGLScene (grid + CSetOfLines)
+	Report,	 //!< .json: input, options, quality, run statistics, trace
+};
+/** The extension, with its dot: ".csv", ..., ".3Dscene", ".json". */
+std::string extensionOf(OutputFormat f);
+/** The format of an output path, by extension (case-insensitive); throws
+ * InputError naming the path and the supported extensions otherwise. */
+OutputFormat outputFormatOf(const std::string& path);
+/** All formats, in the order of OutputFormat. */
+const std::vector<OutputFormat>& allOutputFormats();
+
+/** Everything an output may show. The pointers must outlive the call;
+ * `result` may be null (segments that come from elsewhere). */
+struct ExportData
+{
+	const mrpt::maps::COccupancyGridMap2D* grid = nullptr;
+	const MapInfo* map = nullptr;
+	/** The segments in the grid's frame (metres), e.g. Result::segments. */
+	std::vector<mrpt::math::TSegment2D> segments;
+	/** Grid frame -> the frame of the vector outputs. */
+	FrameTransform frame;
+	const Options* options = nullptr;
+	const Result* result = nullptr;
+	/** evaluateQuality(*grid, segments). */
+	Quality quality;
+	/** The program that writes the files, e.g. "rpv-convert 0.1.0". */
+	std::string tool;
+	/** Every output path of the run (listed in the report). */
+	std::vector<std::string> outputs;
+};
+
+/** Writes `path` in the format of its extension, atomically. Throws
+ * InputError (unknown extension) or OutputError. */
+void writeOutput(const std::string& path, const ExportData& data);
+
+/** Writes the fitness plot (best and mean fitness over generations) of
+ * data.result->trace as SVG or PNG, by the extension of `path`. */
+void writeFitnessPlot(const std::string& path, const ExportData& data);
+/** Throws InputError unless `path` ends in .svg or .png. */
+void checkPlotPath(const std::string& path);
+
+// --- the writers behind writeOutput() (each atomic) --------------------------
+void writeCsv(const std::string& path, const ExportData& data);
+void writeGeoJson(const std::string& path, const ExportData& data);
+void writeSvgOverlay(const std::string& path, const ExportData& data);
+void writePngOverlay(const std::string& path, const ExportData& data);
+void writeDxf(const std::string& path, const ExportData& data);
+void writeScene(const std::string& path, const ExportData& data);
+void writeReport(const std::string& path, const ExportData& data);
+
+}  // namespace mrpt_rpv::io

@@ -1,0 +1,269 @@
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt_rpv/coverage.h>
+#include <mrpt_rpv/options.h>
+#include <mrpt_rpv/target.h>
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace mrpt_rpv
+{
+CoverageParams CoverageParams::FromOptions(const Options& o)
+{
+	CoverageParams p;
+	p.line_cost = o.line_cost;
+	p.cover_inner = o.cover_inner;
+	p.cover_outer = o.cover_outer;
+	p.precision_weight = o.precision_weight;
+	p.precision_inner = o.precision_inner;
+	p.precision_outer = o.precision_outer;
+	p.unknown_line_weight = o.unknown_line_weight;
+	return p;
+}
+
+// ---------------------------------------------------------------- EvidenceMap
+
+EvidenceMap::EvidenceMap(const mrpt::maps::COccupancyGridMap2D& grid, const Options& o)
+	: m_w(int(grid.getSizeX())), m_h(int(grid.getSizeY()))
+{
+	build(occupancyProbabilities(grid), o);
+}
+
+EvidenceMap::EvidenceMap(const std::vector<float>& p_occ, int width, int height, const Options& o)
+	: m_w(width), m_h(height)
+{
+	build(p_occ, o);
+}
+
+void EvidenceMap::build(const std::vector<float>& p, const Options& o)
+{
+	m_unknown_cost = float(o.unknown_line_weight);
+	// Region of interest: the bounding box of the known cells.
+	m_roi = {m_w, m_h, 0, 0};
+	for (int y = 0; y < m_h; y++)
+		for (int x = 0; x < m_w; x++)
+		{
+			const double pi = p[size_t(x) + size_t(y) * size_t(m_w)];
+			if (std::abs(2 * pi - 1) <= o.unknown_band) continue;
+			m_roi.x0 = std::min(m_roi.x0, x);
+			m_roi.y0 = std::min(m_roi.y0, y);
+			m_roi.x1 = std::max(m_roi.x1, x + 1);
+			m_roi.y1 = std::max(m_roi.y1, y + 1);
+		}
+	if (m_roi.empty())
+	{
+		m_roi = {};
+		return;
+	}
+	const int rw = m_roi.width(), rh = m_roi.height();
+	m_known.assign(size_t(rw) * size_t(rh), 0);
+	m_weight.assign(size_t(rw) * size_t(rh), 0.0f);
+	cv::Mat src(rh, rw, CV_8U, cv::Scalar(255));
+	for (int y = m_roi.y0; y < m_roi.y1; y++)
+		for (int x = m_roi.x0; x < m_roi.x1; x++)
+		{
+			const double pi = p[size_t(x) + size_t(y) * size_t(m_w)];
+			const size_t r = roiIndex(x, y);
+			m_known[r] = std::abs(2 * pi - 1) > o.unknown_band;
+			if (pi < o.occupied_threshold) continue;
+			const double a = evidenceWeight(pi, o.unknown_band, o.confident_level);
+			const float w = float(o.evidence_floor + (1.0 - o.evidence_floor) * a);
+			m_weight[r] = w;
+			m_cells.push_back({float(x), float(y), w});
+			m_total_weight += w;
+			src.at<uint8_t>(y - m_roi.y0, x - m_roi.x0) = 0;
+		}
+	m_edt.assign(size_t(rw) * size_t(rh), 1e6f);
+	if (!m_cells.empty())
+	{
+		cv::Mat dst;
+		cv::distanceTransform(src, dst, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+		for (int y = 0; y < rh; y++)
+			std::copy(dst.ptr<float>(y), dst.ptr<float>(y) + rw, m_edt.begin() + long(size_t(y) * size_t(rw)));
+	}
+}
+
+float EvidenceMap::distanceToEvidence(double u, double v) const
+{
+	if (m_roi.empty()) return 1e6f;
+	// Bilinear between the four surrounding cell centres, clamped to the ROI.
+	const double fu = std::clamp(u, double(m_roi.x0), double(m_roi.x1 - 1));
+	const double fv = std::clamp(v, double(m_roi.y0), double(m_roi.y1 - 1));
+	const int x = std::max(m_roi.x0, std::min(int(std::floor(fu)), m_roi.x1 - 2));
+	const int y = std::max(m_roi.y0, std::min(int(std::floor(fv)), m_roi.y1 - 2));
+	const int x1 = std::min(x + 1, m_roi.x1 - 1), y1 = std::min(y + 1, m_roi.y1 - 1);
+	const double tx = std::clamp(fu - x, 0.0, 1.0), ty = std::clamp(fv - y, 0.0, 1.0);
+	const double d00 = m_edt[roiIndex(x, y)], d10 = m_edt[roiIndex(x1, y)];
+	const double d01 = m_edt[roiIndex(x, y1)], d11 = m_edt[roiIndex(x1, y1)];
+	const double d = (1 - ty) * ((1 - tx) * d00 + tx * d10) + ty * ((1 - tx) * d01 + tx * d11);
+	// Outside the ROI: at least as far as the ROI's edge.
+	return float(d + std::hypot(u - fu, v - fv));
+}
+
+float EvidenceMap::drawCost(double u, double v) const
+{
+	const int cx = int(std::floor(u + 0.5)), cy = int(std::floor(v + 0.5));
+	if (cx < m_roi.x0 || cy < m_roi.y0 || cx >= m_roi.x1 || cy >= m_roi.y1) return m_unknown_cost;
+	return m_known[roiIndex(cx, cy)] ? 1.0f : m_unknown_cost;
+}
+
+float EvidenceMap::weightAt(int cx, int cy) const
+{
+	if (cx < m_roi.x0 || cy < m_roi.y0 || cx >= m_roi.x1 || cy >= m_roi.y1) return 0;
+	return m_weight[roiIndex(cx, cy)];
+}
+
+std::vector<EvidenceCell> EvidenceMap::cellsIn(const CellRect& r) const
+{
+	std::vector<EvidenceCell> out;
+	const int x0 = std::max(r.x0, m_roi.x0), x1 = std::min(r.x1, m_roi.x1);
+	const int y0 = std::max(r.y0, m_roi.y0), y1 = std::min(r.y1, m_roi.y1);
+	for (int y = y0; y < y1; y++)
+		for (int x = x0; x < x1; x++)
+		{
+			const float w = m_weight[roiIndex(x, y)];
+			if (w > 0) out.push_back({float(x), float(y), w});
+		}
+	return out;
+}
+
+// ------------------------------------------------------------ CoverageProblem
+
+double distanceToLine(double u, double v, const Line& l)
+{
+	const double dx = l.p2.u - l.p1.u, dy = l.p2.v - l.p1.v;
+	const double len2 = dx * dx + dy * dy;
+	double t = len2 > 0 ? ((u - l.p1.u) * dx + (v - l.p1.v) * dy) / len2 : 0.0;
+	t = std::clamp(t, 0.0, 1.0);
+	return std::hypot(l.p1.u + t * dx - u, l.p1.v + t * dy - v);
+}
+
+CoverageProblem::CoverageProblem(const EvidenceMap& map, std::vector<EvidenceCell> cells, const CoverageParams& p)
+	: m_map(map), m_cells(std::move(cells)), m_p(p)
+{
+}
+
+double CoverageProblem::lineCost(const Line& l) const
+{
+	const double L = std::hypot(l.p2.u - l.p1.u, l.p2.v - l.p1.v);
+	if (!(L > 0)) return 0;
+	const int n = std::max(1, int(std::ceil(L / m_p.sample_step)));
+	double sum = 0;
+	for (int k = 0; k < n; k++)
+	{
+		const double t = (k + 0.5) / n;
+		const double u = l.p1.u + t * (l.p2.u - l.p1.u), v = l.p1.v + t * (l.p2.v - l.p1.v);
+		sum += m_map.drawCost(u, v) * m_p.precisionCost(m_map.distanceToEvidence(u, v));
+	}
+	return m_p.precision_weight * sum * L / n;
+}
+
+void CoverageProblem::addLine(State& s, const Line& l, int32_t index) const
+{
+	const double r = m_p.cover_outer;
+	const double u0 = std::min(l.p1.u, l.p2.u) - r, u1 = std::max(l.p1.u, l.p2.u) + r;
+	const double v0 = std::min(l.p1.v, l.p2.v) - r, v1 = std::max(l.p1.v, l.p2.v) + r;
+	for (size_t c = 0; c < m_cells.size(); c++)
+	{
+		const EvidenceCell& e = m_cells[c];
+		if (e.u < u0 || e.u > u1 || e.v < v0 || e.v > v1) continue;
+		const float d = float(distanceToLine(e.u, e.v, l));
+		if (d < s.dist[c])
+		{
+			s.dist[c] = d;
+			s.nearest[c] = index;
+		}
+	}
+}
+
+void CoverageProblem::finish(State& s) const
+{
+	s.uncovered = 0;
+	for (size_t c = 0; c < m_cells.size(); c++) s.uncovered += m_cells[c].w * m_p.coverCost(s.dist[c]);
+	s.off_walls = 0;
+	for (double lc : s.line_costs) s.off_walls += lc;
+	s.fitness = s.uncovered + s.off_walls + m_p.line_cost * double(s.program.size());
+}
+
+CoverageProblem::State CoverageProblem::evaluate(const Program& p) const
+{
+	State s;
+	s.program = p;
+	s.dist.assign(m_cells.size(), float(m_p.cover_outer));
+	s.nearest.assign(m_cells.size(), -1);
+	for (size_t i = 0; i < p.size(); i++)
+	{
+		addLine(s, p.lines[i], int32_t(i));
+		s.line_costs.push_back(lineCost(p.lines[i]));
+	}
+	finish(s);
+	return s;
+}
+
+CoverageProblem::State CoverageProblem::edit(
+	const State& parent, std::vector<size_t> removed, const std::vector<Line>& added) const
+{
+	std::sort(removed.begin(), removed.end());
+	removed.erase(std::unique(removed.begin(), removed.end()), removed.end());
+	const size_t n = parent.program.size();
+	std::vector<int32_t> remap(n, -1);
+	State s;
+	s.program.lines.reserve(n - removed.size() + added.size());
+	for (size_t i = 0, r = 0; i < n; i++)
+	{
+		if (r < removed.size() && removed[r] == i)
+		{
+			r++;
+			continue;
+		}
+		remap[i] = int32_t(s.program.lines.size());
+		s.program.lines.push_back(parent.program.lines[i]);
+		s.line_costs.push_back(parent.line_costs[i]);
+	}
+	const size_t kept = s.program.size();
+	s.dist = parent.dist;
+	s.nearest.resize(m_cells.size());
+	const float cap = float(m_p.cover_outer);
+	for (size_t c = 0; c < m_cells.size(); c++)
+	{
+		const int32_t old = parent.nearest[c];
+		if (old < 0)
+		{
+			s.nearest[c] = -1;
+			continue;
+		}
+		s.nearest[c] = remap[size_t(old)];
+		if (s.nearest[c] >= 0) continue;
+		// Its line is gone: the nearest of the kept lines, in index order.
+		s.dist[c] = cap;
+		const EvidenceCell& e = m_cells[c];
+		for (size_t i = 0; i < kept; i++)
+		{
+			const float d = float(distanceToLine(e.u, e.v, s.program.lines[i]));
+			if (d < s.dist[c])
+			{
+				s.dist[c] = d;
+				s.nearest[c] = int32_t(i);
+			}
+		}
+	}
+	for (const Line& l : added)
+	{
+		s.program.lines.push_back(l);
+		addLine(s, l, int32_t(s.program.size() - 1));
+		s.line_costs.push_back(lineCost(l));
+	}
+	finish(s);
+	return s;
+}
+
+std::vector<size_t> CoverageProblem::support(const State& s, size_t line) const
+{
+	std::vector<size_t> out;
+	for (size_t c = 0; c < s.nearest.size(); c++)
+		if (s.nearest[c] == int32_t(line)) out.push_back(c);
+	return out;
+}
+
+}  // namespace mrpt_rpv

@@ -1,0 +1,452 @@
+// The data-driven operators of the enhanced mode. Each builds a child with
+// CoverageProblem::edit() (parents untouched) and returns nullopt when it
+// does not apply.
+#include <mrpt_rpv/enhanced.h>
+#include <mrpt_rpv/options.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace mrpt_rpv
+{
+FitParams FitParams::FromOptions(const Options& o)
+{
+	FitParams f;
+	f.band = o.cover_inner + 0.5;
+	f.gap = o.gap_cells;
+	f.merge_angle_rad = o.merge_angle_deg * M_PI / 180.0;
+	f.snap = o.snap_cells;
+	return f;
+}
+
+namespace
+{
+struct Dir
+{
+	double u, v;
+};
+Dir direction(const Line& l)
+{
+	const double du = l.p2.u - l.p1.u, dv = l.p2.v - l.p1.v, n = std::hypot(du, dv);
+	return n > 0 ? Dir{du / n, dv / n} : Dir{1, 0};
+}
+double lengthOf(const Line& l) { return std::hypot(l.p2.u - l.p1.u, l.p2.v - l.p1.v); }
+
+// |sin| of the angle between two lines (0 = parallel).
+double sinAngle(const Line& a, const Line& b)
+{
+	const Dir da = direction(a), db = direction(b);
+	return std::abs(da.u * db.v - da.v * db.u);
+}
+
+CellPoint clampTo(const CellPoint& p, const CellRect& r)
+{
+	return {std::clamp(p.u, double(r.x0), double(r.x1 - 1)), std::clamp(p.v, double(r.y0), double(r.y1 - 1))};
+}
+Line clampLine(Line l, const CellRect& r)
+{
+	l.p1 = clampTo(l.p1, r);
+	l.p2 = clampTo(l.p2, r);
+	return l;
+}
+
+std::vector<EvidenceCell> gather(const std::vector<EvidenceCell>& cells, const std::vector<size_t>& idx)
+{
+	std::vector<EvidenceCell> out;
+	out.reserve(idx.size());
+	for (size_t i : idx) out.push_back(cells[i]);
+	return out;
+}
+
+// Support of line i restricted to the cells within `band` of it.
+std::vector<size_t> tightSupport(const EnhancedContext& ctx, const State& s, size_t i)
+{
+	std::vector<size_t> out;
+	for (size_t c : ctx.problem.support(s, i))
+		if (s.dist[c] <= ctx.fit.band) out.push_back(c);
+	return out;
+}
+
+// Drops the lines that explain no cell: the fitness only improves.
+State prune(const EnhancedContext& ctx, State s)
+{
+	std::vector<int> count(s.program.size(), 0);
+	for (int32_t n : s.nearest)
+		if (n >= 0) count[size_t(n)]++;
+	std::vector<size_t> dead;
+	for (size_t i = 0; i < count.size(); i++)
+		if (count[i] == 0) dead.push_back(i);
+	if (dead.empty()) return s;
+	return ctx.problem.edit(s, dead, {});
+}
+
+std::optional<State> replace(const EnhancedContext& ctx, const State& s, std::vector<size_t> removed, std::vector<Line> added)
+{
+	for (Line& l : added) l = clampLine(l, ctx.bounds);
+	return prune(ctx, ctx.problem.edit(s, std::move(removed), added));
+}
+
+// Index drawn with probability proportional to w (nullopt if all are 0).
+std::optional<size_t> roulette(const std::vector<double>& w, Rng& rng)
+{
+	const double sum = std::accumulate(w.begin(), w.end(), 0.0);
+	if (!(sum > 0)) return std::nullopt;
+	double r = rng.uniform01() * sum;
+	for (size_t i = 0; i < w.size(); i++)
+	{
+		if (w[i] <= 0) continue;
+		r -= w[i];
+		if (r < 0) return i;
+	}
+	for (size_t i = w.size(); i-- > 0;)
+		if (w[i] > 0) return i;
+	return std::nullopt;
+}
+}  // namespace
+
+std::optional<Line> fitSegment(const std::vector<EvidenceCell>& cells)
+{
+	double sw = 0, su = 0, sv = 0;
+	for (const auto& c : cells)
+	{
+		sw += c.w;
+		su += c.w * c.u;
+		sv += c.w * c.v;
+	}
+	if (cells.size() < 2 || !(sw > 0)) return std::nullopt;
+	const double cu = su / sw, cv = sv / sw;
+	double sxx = 0, sxy = 0, syy = 0;
+	for (const auto& c : cells)
+	{
+		const double du = c.u - cu, dv = c.v - cv;
+		sxx += c.w * du * du;
+		sxy += c.w * du * dv;
+		syy += c.w * dv * dv;
+	}
+	const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
+	const double du = std::cos(theta), dv = std::sin(theta);
+	double t0 = 1e300, t1 = -1e300;
+	for (const auto& c : cells)
+	{
+		const double t = (c.u - cu) * du + (c.v - cv) * dv;
+		t0 = std::min(t0, t);
+		t1 = std::max(t1, t);
+	}
+	if (!(t1 > t0)) return std::nullopt;
+	Line l;
+	l.p1 = {cu + t0 * du, cv + t0 * dv};
+	l.p2 = {cu + t1 * du, cv + t1 * dv};
+	return l;
+}
+
+// ------------------------------------------------------------------ CellIndex
+
+CellIndex::CellIndex(const std::vector<EvidenceCell>& cells)
+{
+	if (cells.empty()) return;
+	int x0 = int(cells[0].u), x1 = x0, y0 = int(cells[0].v), y1 = y0;
+	for (const auto& c : cells)
+	{
+		x0 = std::min(x0, int(c.u));
+		x1 = std::max(x1, int(c.u));
+		y0 = std::min(y0, int(c.v));
+		y1 = std::max(y1, int(c.v));
+	}
+	m_x0 = x0;
+	m_y0 = y0;
+	m_w = x1 - x0 + 1;
+	m_h = y1 - y0 + 1;
+	m_at.assign(size_t(m_w) * size_t(m_h), -1);
+	for (size_t i = 0; i < cells.size(); i++)
+		m_at[size_t(int(cells[i].u) - m_x0) + size_t(int(cells[i].v) - m_y0) * size_t(m_w)] = int32_t(i);
+}
+
+void CellIndex::query(double u0, double v0, double u1, double v1, std::vector<size_t>& out) const
+{
+	out.clear();
+	if (m_at.empty()) return;
+	const int xa = std::max(0, int(std::ceil(u0)) - m_x0), xb = std::min(m_w - 1, int(std::floor(u1)) - m_x0);
+	const int ya = std::max(0, int(std::ceil(v0)) - m_y0), yb = std::min(m_h - 1, int(std::floor(v1)) - m_y0);
+	for (int y = ya; y <= yb; y++)
+		for (int x = xa; x <= xb; x++)
+		{
+			const int32_t i = m_at[size_t(x) + size_t(y) * size_t(m_w)];
+			if (i >= 0) out.push_back(size_t(i));
+		}
+}
+
+// ------------------------------------------------------------------ growLine
+
+namespace
+{
+// The cells within `band` of the line through o along d, walking outwards
+// from o while the gap since the last supported step stays <= gap.
+std::vector<size_t> walkWall(const EnhancedContext& ctx, CellPoint o, Dir d, double band, double gap)
+{
+	const auto& cells = ctx.problem.cells();
+	std::vector<size_t> inliers, found;
+	std::vector<uint8_t> seen(cells.size(), 0);
+	const double h = band + 0.5;
+	for (int sign = -1; sign <= 1; sign += 2)
+	{
+		double last = 0;
+		for (double t = sign > 0 ? 0.0 : -1.0; std::abs(t) - std::abs(last) <= gap + 1.0; t += sign)
+		{
+			const double pu = o.u + t * d.u, pv = o.v + t * d.v;
+			ctx.index.query(pu - h, pv - h, pu + h, pv + h, found);
+			bool supported = false;
+			for (size_t c : found)
+			{
+				const double du = cells[c].u - o.u, dv = cells[c].v - o.v;
+				const double along = du * d.u + dv * d.v, lateral = std::abs(-du * d.v + dv * d.u);
+				if (lateral > band || std::abs(along - t) > 0.5) continue;
+				supported = true;
+				if (!seen[c])
+				{
+					seen[c] = 1;
+					inliers.push_back(c);
+				}
+			}
+			if (supported) last = t;
+			if (std::abs(t) > 1e5) break;
+		}
+	}
+	return inliers;
+}
+}  // namespace
+
+std::optional<Line> growLine(const EnhancedContext& ctx, size_t seed)
+{
+	const auto& cells = ctx.problem.cells();
+	const EvidenceCell& s = cells[seed];
+	const double R = ctx.fit.seed_radius;
+	std::vector<size_t> nb;
+	ctx.index.query(s.u - R, s.v - R, s.u + R, s.v + R, nb);
+	// The direction through the seed that explains most of its neighbourhood.
+	constexpr int K = 60;
+	double best_score = -1;
+	Dir best{1, 0};
+	for (int k = 0; k < K; k++)
+	{
+		const double th = M_PI * k / K;
+		const Dir d{std::cos(th), std::sin(th)};
+		double score = 0;
+		for (size_t c : nb)
+		{
+			const double du = cells[c].u - s.u, dv = cells[c].v - s.v;
+			if (du * du + dv * dv > R * R) continue;
+			if (std::abs(-du * d.v + dv * d.u) <= 0.8) score += cells[c].w;
+		}
+		if (score > best_score)
+		{
+			best_score = score;
+			best = d;
+		}
+	}
+	std::optional<Line> fit = fitSegment(gather(cells, walkWall(ctx, {s.u, s.v}, best, ctx.fit.band, ctx.fit.gap)));
+	if (!fit) return std::nullopt;
+	// Once more along the fitted line, from its middle.
+	const CellPoint mid{(fit->p1.u + fit->p2.u) / 2, (fit->p1.v + fit->p2.v) / 2};
+	std::optional<Line> refit = fitSegment(gather(cells, walkWall(ctx, mid, direction(*fit), ctx.fit.band, ctx.fit.gap)));
+	Line out = refit ? *refit : *fit;
+	out.thickness = 1;
+	return clampLine(out, ctx.bounds);
+}
+
+// ------------------------------------------------------------------ operators
+
+std::optional<State> opPropose(const EnhancedContext& ctx, const State& s, Rng& rng)
+{
+	const auto& cells = ctx.problem.cells();
+	std::vector<double> w(cells.size());
+	for (size_t c = 0; c < cells.size(); c++) w[c] = cells[c].w * ctx.problem.params().coverCost(s.dist[c]);
+	const auto seed = roulette(w, rng);
+	if (!seed) return std::nullopt;
+	const auto l = growLine(ctx, *seed);
+	if (!l) return std::nullopt;
+	return replace(ctx, s, {}, {*l});
+}
+
+std::optional<State> opDeleteLine(const EnhancedContext& ctx, const State& s, Rng& rng)
+{
+	if (s.program.empty()) return std::nullopt;
+	size_t victim = rng.index(uint32_t(s.program.size()));
+	if (rng.uniform01() < 0.5)
+	{
+		// The line that explains the least wall.
+		std::vector<double> support(s.program.size(), 0);
+		const auto& cells = ctx.problem.cells();
+		for (size_t c = 0; c < cells.size(); c++)
+			if (s.nearest[c] >= 0) support[size_t(s.nearest[c])] += cells[c].w;
+		victim = size_t(std::min_element(support.begin(), support.end()) - support.begin());
+	}
+	return replace(ctx, s, {victim}, {});
+}
+
+std::optional<State> opMerge(const EnhancedContext& ctx, const State& s, Rng& rng)
+{
+	const size_t n = s.program.size();
+	if (n < 2) return std::nullopt;
+	const size_t i = rng.index(uint32_t(n));
+	const Line& a = s.program.lines[i];
+	const Dir d = direction(a);
+	const double la = lengthOf(a);
+	std::optional<size_t> best;
+	double best_gap = 1e300;
+	for (size_t j = 0; j < n; j++)
+	{
+		if (j == i) continue;
+		const Line& b = s.program.lines[j];
+		if (sinAngle(a, b) > std::sin(ctx.fit.merge_angle_rad)) continue;
+		// b's end points near a's line, and the two extents close along it.
+		double t0 = 1e300, t1 = -1e300, lat = 0;
+		for (const CellPoint& p : {b.p1, b.p2})
+		{
+			const double du = p.u - a.p1.u, dv = p.v - a.p1.v;
+			const double t = du * d.u + dv * d.v;
+			lat = std::max(lat, std::abs(-du * d.v + dv * d.u));
+			t0 = std::min(t0, t);
+			t1 = std::max(t1, t);
+		}
+		if (lat > 2 * ctx.fit.band) continue;
+		const double gap = std::max({0.0, t0 - la, -t1});
+		if (gap > ctx.fit.gap + 1.0 || gap >= best_gap) continue;
+		best_gap = gap;
+		best = j;
+	}
+	if (!best) return std::nullopt;
+	std::vector<size_t> sup = tightSupport(ctx, s, i);
+	const std::vector<size_t> sj = tightSupport(ctx, s, *best);
+	sup.insert(sup.end(), sj.begin(), sj.end());
+	std::optional<Line> merged = fitSegment(gather(ctx.problem.cells(), sup));
+	if (!merged) return std::nullopt;
+	return replace(ctx, s, {i, *best}, {*merged});
+}
+
+std::optional<State> opSplit(const EnhancedContext& ctx, const State& s, Rng& rng)
+{
+	if (s.program.empty()) return std::nullopt;
+	const size_t i = rng.index(uint32_t(s.program.size()));
+	const Line& l = s.program.lines[i];
+	const Dir d = direction(l);
+	const auto& cells = ctx.problem.cells();
+	std::vector<std::pair<double, size_t>> proj;
+	for (size_t c : tightSupport(ctx, s, i))
+		proj.push_back({(cells[c].u - l.p1.u) * d.u + (cells[c].v - l.p1.v) * d.v, c});
+	if (proj.size() < 4) return std::nullopt;
+	std::sort(proj.begin(), proj.end());
+	// At the largest gap if it is wider than a bridged one, else at a random
+	// point (a bent wall).
+	size_t cut = 0;
+	double widest = 0;
+	for (size_t k = 1; k < proj.size(); k++)
+		if (proj[k].first - proj[k - 1].first > widest)
+		{
+			widest = proj[k].first - proj[k - 1].first;
+			cut = k;
+		}
+	if (widest <= ctx.fit.gap) cut = 2 + rng.index(uint32_t(proj.size() - 3));
+	std::vector<EvidenceCell> left, right;
+	for (size_t k = 0; k < proj.size(); k++) (k < cut ? left : right).push_back(cells[proj[k].second]);
+	std::vector<Line> parts;
+	for (const auto* part : {&left, &right})
+		if (auto f = fitSegment(*part)) parts.push_back(*f);
+	if (parts.empty()) return std::nullopt;
+	return replace(ctx, s, {i}, parts);
+}
+
+std::optional<State> opSnap(const EnhancedContext& ctx, const State& s, Rng& rng)
+{
+	const size_t n = s.program.size();
+	if (n < 2) return std::nullopt;
+	const size_t i = rng.index(uint32_t(n));
+	const bool first = rng.uniform01() < 0.5;
+	const Line& a = s.program.lines[i];
+	const CellPoint e = first ? a.p1 : a.p2;
+	const Dir da = direction(a);
+	std::optional<CellPoint> best;
+	double best_d = ctx.fit.snap;
+	for (size_t j = 0; j < n; j++)
+	{
+		if (j == i) continue;
+		const Line& b = s.program.lines[j];
+		if (sinAngle(a, b) < 0.34) continue;	// > 20 degrees only
+		const Dir db = direction(b);
+		// a.p1 + t da = b.p1 + r db
+		const double den = da.u * db.v - da.v * db.u;
+		const double wu = b.p1.u - a.p1.u, wv = b.p1.v - a.p1.v;
+		const double t = (wu * db.v - wv * db.u) / den, r = (wu * da.v - wv * da.u) / den;
+		const double lb = lengthOf(b);
+		if (r < -ctx.fit.snap || r > lb + ctx.fit.snap) continue;
+		const CellPoint x{a.p1.u + t * da.u, a.p1.v + t * da.v};
+		const double dist = std::hypot(x.u - e.u, x.v - e.v);
+		if (dist < best_d)
+		{
+			best_d = dist;
+			best = x;
+		}
+	}
+	if (!best) return std::nullopt;
+	Line moved = a;
+	(first ? moved.p1 : moved.p2) = *best;
+	return replace(ctx, s, {i}, {moved});
+}
+
+std::optional<State> opPolish(const EnhancedContext& ctx, const State& s, Rng& rng)
+{
+	if (s.program.empty()) return std::nullopt;
+	const size_t i = rng.index(uint32_t(s.program.size()));
+	const auto f = fitSegment(gather(ctx.problem.cells(), tightSupport(ctx, s, i)));
+	if (!f) return std::nullopt;
+	return replace(ctx, s, {i}, {*f});
+}
+
+std::optional<State> opHill(const EnhancedContext& ctx, const State& s, Rng& rng)
+{
+	if (s.program.empty()) return std::nullopt;
+	OperatorContext oc = ctx.paper;
+	oc.hill_range = ctx.fit.band;
+	std::optional<State> best;
+	for (int k = 0; k < std::max(1, oc.hill_k); k++)
+	{
+		const size_t i = rng.index(uint32_t(s.program.size()));
+		auto child = replace(ctx, s, {i}, {jitterLine(s.program.lines[i], oc, rng)});
+		if (!best || child->fitness < best->fitness) best = std::move(child);
+	}
+	return best;
+}
+
+std::optional<State> opAddRandom(const EnhancedContext& ctx, const State& s, Rng& rng)
+{
+	const CellRect& b = ctx.bounds;
+	Line l;
+	l.p1 = {rng.uniform(b.x0, b.x1 - 1), rng.uniform(b.y0, b.y1 - 1)};
+	l.p2 = {rng.uniform(b.x0, b.x1 - 1), rng.uniform(b.y0, b.y1 - 1)};
+	return replace(ctx, s, {}, {l});
+}
+
+State greedyCover(const EnhancedContext& ctx, Rng* rng)
+{
+	const auto& cells = ctx.problem.cells();
+	State s = ctx.problem.evaluate(Program{});
+	std::vector<size_t> order(cells.size());
+	std::iota(order.begin(), order.end(), 0);
+	if (rng)
+	{
+		for (size_t k = order.size(); k > 1; k--) std::swap(order[k - 1], order[rng->index(uint32_t(k))]);
+	}
+	else
+		std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cells[a].w > cells[b].w; });
+	for (size_t c : order)
+	{
+		if (s.dist[c] <= ctx.problem.params().cover_inner) continue;
+		const auto l = growLine(ctx, c);
+		if (!l) continue;
+		State child = prune(ctx, ctx.problem.edit(s, {}, {*l}));
+		if (child.fitness < s.fitness) s = std::move(child);
+	}
+	return s;
+}
+
+}  // namespace mrpt_rpv

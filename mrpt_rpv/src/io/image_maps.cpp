@@ -1,0 +1,312 @@
+// ROS map_server YAML maps and plain images -> COccupancyGridMap2D.
+#include <mrpt/containers/yaml.h>
+#include <mrpt_rpv/io/errors.h>
+#include <mrpt_rpv/io/map_loader.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace mrpt_rpv::io
+{
+std::string toString(ImageMode m)
+{
+	switch (m)
+	{
+		case ImageMode::Trinary: return "trinary";
+		case ImageMode::Scale: return "scale";
+		case ImageMode::Raw: return "raw";
+	}
+	return "?";
+}
+
+ImageMode imageModeFromString(const std::string& s)
+{
+	for (ImageMode m : {ImageMode::Trinary, ImageMode::Scale, ImageMode::Raw})
+		if (s == toString(m)) return m;
+	throw std::invalid_argument("'" + s + "' is not one of: trinary, scale, raw");
+}
+
+std::string toString(ScaleSemantics s)
+{
+	return s == ScaleSemantics::Ros ? "ros" : "mrpt";
+}
+
+ScaleSemantics scaleSemanticsFromString(const std::string& s)
+{
+	if (s == "mrpt") return ScaleSemantics::Mrpt;
+	if (s == "ros") return ScaleSemantics::Ros;
+	throw std::invalid_argument("'" + s + "' is not one of: mrpt, ros");
+}
+
+double pixelOccupancy(uint8_t grey, uint8_t alpha, const ImageParams& p)
+{
+	const double g = p.negate ? 255.0 - grey : double(grey);
+	if (p.mode == ImageMode::Raw) return g <= 100 ? g / 100.0 : 0.5;
+	const double occ = (255.0 - g) / 255.0;
+	if (p.mode == ImageMode::Scale && p.scale == ScaleSemantics::Mrpt)
+		return std::clamp(occ, 0.01, 0.99);
+	if (p.mode == ImageMode::Scale && alpha < 255) return 0.5;
+	if (occ > p.occupied_thresh) return 1.0;
+	if (occ < p.free_thresh) return 0.0;
+	if (p.mode == ImageMode::Trinary) return 0.5;
+	const double span = p.occupied_thresh - p.free_thresh;
+	return span > 0 ? (occ - p.free_thresh) / span : 0.5;
+}
+
+namespace
+{
+/** The pixels of an image file as 8-bit grey (mean of the colour channels,
+ * as map_server) and 8-bit alpha (255 where the image has none). */
+struct Pixels
+{
+	cv::Mat grey, alpha;
+};
+
+Pixels readPixels(const std::string& image, const std::string& named_by)
+{
+	const std::string who = named_by.empty() ? image : named_by;
+	std::error_code ec;
+	if (!fs::exists(image, ec))
+		throw InputError(who, "image file '" + image + "' not found");
+	if (fs::is_directory(image, ec) || fs::file_size(image, ec) == 0)
+		throw InputError(who, "image file '" + image + "' is empty or a folder");
+	cv::Mat m;
+	try
+	{
+		m = cv::imread(image, cv::IMREAD_UNCHANGED);
+	}
+	catch (const cv::Exception&)
+	{
+	}
+	if (m.empty() || m.dims != 2)
+		throw InputError(who, "'" + image + "' is not a readable image (PNG, PGM, BMP, JPG)");
+	if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 257.0);
+	else if (m.depth() != CV_8U)
+		throw InputError(who, "'" + image + "': unsupported pixel type (8 or 16 bits per channel expected)");
+	std::vector<cv::Mat> ch;
+	cv::split(m, ch);
+	Pixels px;
+	const bool has_alpha = ch.size() == 2 || ch.size() == 4;
+	const size_t n_colour = has_alpha ? ch.size() - 1 : ch.size();
+	cv::Mat sum = cv::Mat::zeros(m.size(), CV_32F);
+	for (size_t i = 0; i < n_colour; i++) cv::accumulate(ch[i], sum);
+	sum.convertTo(px.grey, CV_8U, 1.0 / double(n_colour));
+	px.alpha = has_alpha ? ch.back() : cv::Mat(m.size(), CV_8U, cv::Scalar(255));
+	return px;
+}
+
+double snapToResolution(double v, double res) { return res * std::round(v / res); }
+
+void noteSnapped(MapInfo& info, const char* axis, double asked, double got, double res)
+{
+	if (std::abs(asked - got) <= 1e-9 * std::max(1.0, std::abs(asked))) return;
+	std::ostringstream s;
+	s.precision(10);
+	s << info.path << ": origin " << axis << " = " << asked
+	  << " is not a multiple of the resolution " << res
+	  << "; the MRPT grid starts at " << got
+	  << " (COccupancyGridMap2D rounds its limits to the resolution: a shift of "
+	  << std::abs(got - asked) << " m)";
+	info.warnings.push_back(s.str());
+}
+
+/** The grid of `px` with lower-left corner near `origin`: image row 0 is the
+ * top row (max y) of the map. */
+mrpt::maps::COccupancyGridMap2D gridFromPixels(
+	const Pixels& px, double res, const mrpt::math::TPoint2D& origin, MapInfo& info)
+{
+	const int W = px.grey.cols, H = px.grey.rows;
+	const double x0 = snapToResolution(origin.x, res), y0 = snapToResolution(origin.y, res);
+	noteSnapped(info, "x", origin.x, x0, res);
+	noteSnapped(info, "y", origin.y, y0, res);
+	mrpt::maps::COccupancyGridMap2D g;
+	g.setSize(float(x0), float(x0 + W * res), float(y0), float(y0 + H * res), float(res), 0.5f);
+	if (int(g.getSizeX()) != W || int(g.getSizeY()) != H)
+		throw InputError(info.path, "the image of " + std::to_string(W) + " x " + std::to_string(H) +
+										" pixels does not fit an MRPT grid at this resolution and origin");
+	for (int row = 0; row < H; row++)
+	{
+		const uint8_t* grey = px.grey.ptr<uint8_t>(row);
+		const uint8_t* alpha = px.alpha.ptr<uint8_t>(row);
+		const int cy = H - 1 - row;
+		for (int cx = 0; cx < W; cx++)
+			g.setCell(cx, cy, float(1.0 - pixelOccupancy(grey[cx], alpha[cx], info.image)));
+	}
+	return g;
+}
+
+void checkResolution(const std::string& path, double res)
+{
+	if (!std::isfinite(res) || res <= 0)
+		throw InputError(path, "resolution must be a finite number > 0 (metres per pixel)");
+}
+
+void checkThresholds(const std::string& path, const ImageParams& p)
+{
+	auto in01 = [](double v) { return std::isfinite(v) && v >= 0 && v <= 1; };
+	if (!in01(p.occupied_thresh) || !in01(p.free_thresh))
+		throw InputError(path, "occupied_thresh and free_thresh must be in [0, 1]");
+	if (p.free_thresh > p.occupied_thresh)
+		throw InputError(path, "free_thresh must not be greater than occupied_thresh");
+}
+
+// --- YAML keys --------------------------------------------------------------
+using Yaml = mrpt::containers::yaml;
+
+std::string scalarText(const std::string& path, const Yaml& node, const std::string& key)
+{
+	try
+	{
+		return node.as<std::string>();
+	}
+	catch (const std::exception&)
+	{
+		throw InputError(path, "'" + key + "' must be a single value");
+	}
+}
+
+double parseNumber(const std::string& path, const std::string& key, std::string v)
+{
+	v.erase(0, v.find_first_not_of(" \t"));
+	v.erase(v.find_last_not_of(" \t") + 1);
+	if (!v.empty() && v[0] == '+') v.erase(0, 1);
+	double out = 0;
+	const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+	if (v.empty() || ec != std::errc() || ptr != v.data() + v.size())
+		throw InputError(path, "'" + key + "': '" + v + "' is not a number");
+	return out;
+}
+
+double readNumber(const std::string& path, const Yaml& root, const std::string& key)
+{
+	return parseNumber(path, key, scalarText(path, root[key], key));
+}
+
+bool readBool(const std::string& path, const Yaml& root, const std::string& key)
+{
+	std::string v = scalarText(path, root[key], key);
+	std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+	if (v == "1" || v == "true" || v == "yes") return true;
+	if (v == "0" || v == "false" || v == "no") return false;
+	throw InputError(path, "'" + key + "': '" + v + "' is not 0, 1, true or false");
+}
+
+mrpt::math::TPose2D readOrigin(const std::string& path, const Yaml& root)
+{
+	const Yaml& o = root["origin"];
+	if (!o.isSequence() || o.asSequence().size() < 2 || o.asSequence().size() > 3)
+		throw InputError(path, "'origin' must be a list [x, y, yaw]");
+	double v[3] = {0, 0, 0};
+	const size_t n = o.asSequence().size();
+	for (size_t i = 0; i < n; i++)
+	{
+		v[i] = parseNumber(path, "origin", scalarText(path, o(int(i)), "origin"));
+		if (!std::isfinite(v[i])) throw InputError(path, "'origin' must be finite");
+	}
+	return {v[0], v[1], v[2]};
+}
+
+Yaml parseYamlFile(const std::string& path)
+{
+	std::error_code ec;
+	if (!fs::exists(path, ec)) throw InputError(path, "no such file");
+	if (fs::file_size(path, ec) == 0) throw InputError(path, "empty file");
+	Yaml root;
+	try
+	{
+		root = Yaml::FromFile(path);
+	}
+	catch (const std::exception&)
+	{
+		throw InputError(path, "not a valid YAML file");
+	}
+	if (!root.isMap()) throw InputError(path, "not a ROS map_server YAML (no 'key: value' map)");
+	return root;
+}
+
+ImageParams readImageParams(const std::string& path, const Yaml& root, ScaleSemantics scale, MapInfo& info)
+{
+	ImageParams p;
+	p.scale = scale;
+	auto defaulted = [&](const char* key, const std::string& value) {
+		info.warnings.push_back(path + ": '" + key + "' is missing, using " + value);
+	};
+	if (root.has("negate")) p.negate = readBool(path, root, "negate");
+	if (root.has("occupied_thresh")) p.occupied_thresh = readNumber(path, root, "occupied_thresh");
+	else defaulted("occupied_thresh", "0.65");
+	if (root.has("free_thresh")) p.free_thresh = readNumber(path, root, "free_thresh");
+	else defaulted("free_thresh", "0.196");
+	if (root.has("mode"))
+	{
+		try
+		{
+			p.mode = imageModeFromString(scalarText(path, root["mode"], "mode"));
+		}
+		catch (const std::invalid_argument& e)
+		{
+			throw InputError(path, std::string("'mode': ") + e.what());
+		}
+	}
+	checkThresholds(path, p);
+	return p;
+}
+
+std::string imagePathOf(const std::string& yaml_path, const Yaml& root)
+{
+	if (!root.has("image")) throw InputError(yaml_path, "'image' is missing");
+	const std::string image = scalarText(yaml_path, root["image"], "image");
+	if (image.empty()) throw InputError(yaml_path, "'image' is empty");
+	const fs::path p(image);
+	return p.is_absolute() ? image : (fs::path(yaml_path).parent_path() / p).string();
+}
+}  // namespace
+
+LoadedMap loadRosYaml(const std::string& path, ScaleSemantics scale)
+{
+	const Yaml root = parseYamlFile(path);
+	LoadedMap m;
+	m.info.path = path;
+	m.info.format = MapFormat::RosYaml;
+	if (!root.has("resolution")) throw InputError(path, "'resolution' is missing");
+	const double res = readNumber(path, root, "resolution");
+	checkResolution(path, res);
+	m.info.image_path = imagePathOf(path, root);
+	m.info.image = readImageParams(path, root, scale, m.info);
+	m.info.has_origin = true;
+	if (root.has("origin")) m.info.origin = readOrigin(path, root);
+	else m.info.warnings.push_back(path + ": 'origin' is missing, using [0, 0, 0]");
+	if (m.info.origin.phi != 0)
+		m.info.warnings.push_back(path + ": origin yaw " + std::to_string(m.info.origin.phi) +
+								  " rad is not applied to the MRPT grid (COccupancyGridMap2D has no rotation)");
+	const Pixels px = readPixels(m.info.image_path, path);
+	m.grid = gridFromPixels(px, res, {m.info.origin.x, m.info.origin.y}, m.info);
+	return m;
+}
+
+LoadedMap loadImage(const std::string& path, const LoadOptions& options)
+{
+	checkResolution(path, options.resolution);
+	if (!std::isfinite(options.origin.x) || !std::isfinite(options.origin.y))
+		throw InputError(path, "origin must be finite");
+	LoadedMap m;
+	m.info.path = path;
+	m.info.format = MapFormat::Image;
+	m.info.image_path = path;
+	m.info.image = options.image;
+	checkThresholds(path, m.info.image);
+	m.info.has_origin = true;
+	m.info.origin = {options.origin.x, options.origin.y, 0};
+	const Pixels px = readPixels(path, "");
+	m.grid = gridFromPixels(px, options.resolution, options.origin, m.info);
+	return m;
+}
+
+}  // namespace mrpt_rpv::io

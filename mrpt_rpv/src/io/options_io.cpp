@@ -1,0 +1,89 @@
+#include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt_rpv/io/errors.h>
+#include <mrpt_rpv/io/options_io.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace mrpt_rpv::io
+{
+namespace
+{
+std::string trim(const std::string& s)
+{
+	const auto b = s.find_first_not_of(" \t\r\n");
+	if (b == std::string::npos) return "";
+	return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+// A value as written by CConfigFileBase::write(): "value  // comment".
+std::string valueOnly(std::string v)
+{
+	const auto c = v.find("//");
+	if (c != std::string::npos) v.erase(c);
+	return trim(v);
+}
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> optionValues(const Options& o)
+{
+	mrpt::config::CConfigFileMemory ini;
+	o.saveToConfigFile(ini, kOptionsSection);
+	std::vector<std::string> raw_keys;
+	ini.getAllKeys(kOptionsSection, raw_keys);
+	std::vector<std::pair<std::string, std::string>> byKey;
+	for (const auto& raw : raw_keys)
+		byKey.emplace_back(trim(raw), valueOnly(ini.read_string(kOptionsSection, raw, "")));
+	std::vector<std::pair<std::string, std::string>> out;
+	for (const auto& k : Options::keys())
+		for (const auto& kv : byKey)
+			if (kv.first == k) out.push_back(kv);
+	return out;
+}
+
+std::string optionsSummary(const Options& o)
+{
+	std::string s;
+	for (const auto& [k, v] : optionValues(o)) s += (s.empty() ? "" : " ") + k + "=" + v;
+	return s;
+}
+
+std::string optionsIni(const Options& o)
+{
+	mrpt::config::CConfigFileMemory ini;
+	o.saveToConfigFile(ini, kOptionsSection);
+	return ini.getContent();
+}
+
+void loadOptionsFile(const std::string& path, Options& o, std::vector<std::string>* warnings)
+{
+	std::error_code ec;
+	if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "no such config file");
+	std::ifstream in(path);
+	if (!in) throw InputError(path, "cannot be read");
+	std::stringstream text;
+	text << in.rdbuf();
+	mrpt::config::CConfigFileMemory ini(text.str());
+	if (!ini.sectionExists(kOptionsSection) && warnings)
+		warnings->push_back(path + ": no [" + std::string(kOptionsSection) + "] section, using the defaults");
+	try
+	{
+		o.loadFromConfigFile(ini, kOptionsSection);
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw InputError(path, "[" + std::string(kOptionsSection) + "] " + e.what());
+	}
+}
+
+void setOption(Options& o, const std::string& key, const std::string& value)
+{
+	if (value.find_first_of(";#\r\n") != std::string::npos || value.find("//") != std::string::npos)
+		throw std::invalid_argument(key + ": '" + value + "' is not a valid value");
+	mrpt::config::CConfigFileMemory ini;
+	ini.write(kOptionsSection, key, value);
+	o.loadFromConfigFile(ini, kOptionsSection);
+}
+
+}  // namespace mrpt_rpv::io

@@ -1,0 +1,108 @@
+// Output formats by extension, and the CSV / GeoJSON writers of ExportData.
+#include <mrpt_rpv/io/errors.h>
+#include <mrpt_rpv/io/options_io.h>
+#include <mrpt_rpv/io/outputs.h>
+#include <mrpt_rpv/io/segments_io.h>
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+
+namespace mrpt_rpv::io
+{
+namespace
+{
+std::string lower(std::string s)
+{
+	std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+	return s;
+}
+
+bool endsWithNoCase(const std::string& s, const std::string& tail)
+{
+	return s.size() >= tail.size() && lower(s.substr(s.size() - tail.size())) == lower(tail);
+}
+
+std::string supportedList()
+{
+	std::string s;
+	for (OutputFormat f : allOutputFormats()) s += (s.empty() ? "" : ", ") + extensionOf(f);
+	return s;
+}
+
+// The metadata both vector formats carry.
+SegmentFile segmentFileOf(const ExportData& d)
+{
+	SegmentFile f;
+	f.segments = d.frame.apply(d.segments);
+	if (d.map) f.meta["source"] = d.map->path;
+	if (d.map) f.meta["format"] = toString(d.map->format);
+	f.meta["frame"] = d.frame.description;
+	f.meta["units"] = "metres";
+	if (!d.tool.empty()) f.meta["tool"] = d.tool;
+	if (d.options) f.meta["options"] = optionsSummary(*d.options);
+	if (d.result) f.meta["result"] = d.result->summary();
+	return f;
+}
+}  // namespace
+
+const std::vector<OutputFormat>& allOutputFormats()
+{
+	static const std::vector<OutputFormat> all = {OutputFormat::Csv, OutputFormat::GeoJson,
+		OutputFormat::Svg, OutputFormat::Png, OutputFormat::Dxf, OutputFormat::Scene, OutputFormat::Report};
+	return all;
+}
+
+std::string extensionOf(OutputFormat f)
+{
+	switch (f)
+	{
+		case OutputFormat::Csv: return ".csv";
+		case OutputFormat::GeoJson: return ".geojson";
+		case OutputFormat::Svg: return ".svg";
+		case OutputFormat::Png: return ".png";
+		case OutputFormat::Dxf: return ".dxf";
+		case OutputFormat::Scene: return ".3Dscene";
+		case OutputFormat::Report: return ".json";
+	}
+	return "?";
+}
+
+OutputFormat outputFormatOf(const std::string& path)
+{
+	for (OutputFormat f : allOutputFormats())
+		if (endsWithNoCase(path, extensionOf(f)) && path.size() > extensionOf(f).size()) return f;
+	throw InputError(path, "unknown output extension (supported: " + supportedList() + ")");
+}
+
+void writeOutput(const std::string& path, const ExportData& data)
+{
+	switch (outputFormatOf(path))
+	{
+		case OutputFormat::Csv: return writeCsv(path, data);
+		case OutputFormat::GeoJson: return writeGeoJson(path, data);
+		case OutputFormat::Svg: return writeSvgOverlay(path, data);
+		case OutputFormat::Png: return writePngOverlay(path, data);
+		case OutputFormat::Dxf: return writeDxf(path, data);
+		case OutputFormat::Scene: return writeScene(path, data);
+		case OutputFormat::Report: return writeReport(path, data);
+	}
+}
+
+void checkPlotPath(const std::string& path)
+{
+	if (!endsWithNoCase(path, ".svg") && !endsWithNoCase(path, ".png"))
+		throw InputError(path, "unknown plot extension (supported: .svg, .png)");
+}
+
+void writeCsv(const std::string& path, const ExportData& data)
+{
+	writeSegmentsCsv(path, segmentFileOf(data));
+}
+
+void writeGeoJson(const std::string& path, const ExportData& data)
+{
+	writeSegmentsGeoJson(path, segmentFileOf(data));
+}
+
+}  // namespace mrpt_rpv::io

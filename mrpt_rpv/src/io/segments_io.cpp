@@ -1,0 +1,237 @@
+#include <mrpt_rpv/io/atomic_file.h>
+#include <mrpt_rpv/io/errors.h>
+#include <mrpt_rpv/io/segments_io.h>
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace mrpt_rpv::io
+{
+using nlohmann::json;
+
+double roundNano(double v)
+{
+	const double r = std::round(v * 1e9) / 1e9;
+	return r == 0 ? 0.0 : r;  // no "-0"
+}
+
+double angleDegrees(const mrpt::math::TSegment2D& s)
+{
+	double a = std::atan2(s.point2.y - s.point1.y, s.point2.x - s.point1.x) * 180.0 / M_PI;
+	a = std::fmod(a + 360.0, 180.0);
+	return a >= 180.0 ? 0.0 : a;
+}
+
+namespace
+{
+// Shortest text that reads back as roundNano(v).
+std::string number(double v)
+{
+	char buf[64];
+	const auto r = std::to_chars(buf, buf + sizeof(buf), roundNano(v));
+	return std::string(buf, r.ptr);
+}
+
+std::string oneLine(std::string s)
+{
+	for (char& c : s)
+		if (c == '\n' || c == '\r') c = ' ';
+	return s;
+}
+
+std::string trim(const std::string& s)
+{
+	const auto b = s.find_first_not_of(" \t\r\n");
+	if (b == std::string::npos) return "";
+	return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+std::vector<std::string> splitCommas(const std::string& line)
+{
+	std::vector<std::string> out;
+	std::stringstream ss(line);
+	std::string f;
+	while (std::getline(ss, f, ',')) out.push_back(trim(f));
+	return out;
+}
+
+bool parseDouble(const std::string& s, double& out)
+{
+	std::string t = s;
+	if (!t.empty() && t[0] == '+') t.erase(0, 1);
+	const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
+	return !t.empty() && ec == std::errc() && ptr == t.data() + t.size();
+}
+
+std::string where(const std::string& path, size_t line)
+{
+	return path + ":" + std::to_string(line);
+}
+
+void parseCsvComment(const std::string& line, SegmentFile& f)
+{
+	const std::string body = trim(line.substr(1));
+	const auto colon = body.find(": ");
+	if (colon == std::string::npos || colon == 0) return;
+	const std::string key = body.substr(0, colon);
+	if (key.find(' ') != std::string::npos) return;
+	f.meta[key] = trim(body.substr(colon + 2));
+}
+
+// A CSV data line -> segment; false if it is a header (first line only).
+bool parseCsvLine(const std::string& path, size_t n, const std::string& line, bool first, SegmentFile& f)
+{
+	const auto fields = splitCommas(line);
+	double v[4];
+	const bool numeric = fields.size() >= 4 && parseDouble(fields[0], v[0]);
+	if (!numeric && first) return false;
+	if (fields.size() < 4)
+		throw InputError(where(path, n), "expected 4 numbers x1,y1,x2,y2, found " + std::to_string(fields.size()) + " fields");
+	for (int i = 0; i < 4; i++)
+		if (!parseDouble(fields[size_t(i)], v[i]) || !std::isfinite(v[i]))
+			throw InputError(where(path, n), "'" + fields[size_t(i)] + "' is not a finite number");
+	f.segments.push_back({{v[0], v[1]}, {v[2], v[3]}});
+	return true;
+}
+
+std::ifstream openInput(const std::string& path)
+{
+	std::error_code ec;
+	if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
+	std::ifstream in(path, std::ios::binary);
+	if (!in) throw InputError(path, "cannot be read");
+	return in;
+}
+
+json featureOf(const mrpt::math::TSegment2D& s, size_t id)
+{
+	json f;
+	f["type"] = "Feature";
+	f["geometry"] = {{"type", "LineString"},
+		{"coordinates", {{roundNano(s.point1.x), roundNano(s.point1.y)}, {roundNano(s.point2.x), roundNano(s.point2.y)}}}};
+	f["properties"] = {{"id", id}, {"length_m", roundNano(s.length())}, {"angle_deg", roundNano(angleDegrees(s))}};
+	return f;
+}
+
+mrpt::math::TPoint2D pointOf(const std::string& path, const json& c)
+{
+	if (!c.is_array() || c.size() < 2 || !c[0].is_number() || !c[1].is_number())
+		throw InputError(path, "a coordinate is not a [x, y] pair of numbers");
+	const mrpt::math::TPoint2D p{c[0].get<double>(), c[1].get<double>()};
+	if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InputError(path, "a coordinate is not finite");
+	return p;
+}
+
+void addLineString(const std::string& path, const json& coords, SegmentFile& f)
+{
+	if (!coords.is_array()) throw InputError(path, "LineString coordinates are not an array");
+	for (size_t i = 1; i < coords.size(); i++)
+		f.segments.push_back({pointOf(path, coords[i - 1]), pointOf(path, coords[i])});
+}
+
+void addGeometry(const std::string& path, const json& g, SegmentFile& f)
+{
+	if (!g.is_object() || !g.contains("type")) return;
+	const std::string type = g["type"].is_string() ? g["type"].get<std::string>() : "";
+	if (type == "LineString") addLineString(path, g.value("coordinates", json()), f);
+	else if (type == "MultiLineString")
+		for (const auto& l : g.value("coordinates", json::array())) addLineString(path, l, f);
+	else if (type == "GeometryCollection")
+		for (const auto& sub : g.value("geometries", json::array())) addGeometry(path, sub, f);
+}
+
+void addGeoJson(const std::string& path, const json& j, SegmentFile& f)
+{
+	if (!j.is_object()) throw InputError(path, "not a GeoJSON object");
+	const std::string type = j.value("type", "");
+	if (type == "FeatureCollection")
+		for (const auto& feat : j.value("features", json::array())) addGeoJson(path, feat, f);
+	else if (type == "Feature") addGeometry(path, j.value("geometry", json()), f);
+	else addGeometry(path, j, f);
+}
+}  // namespace
+
+void writeSegmentsCsv(const std::string& path, const SegmentFile& file)
+{
+	writeTextAtomically(path, [&](std::ostream& o) {
+		for (const auto& [k, v] : file.meta) o << "# " << k << ": " << oneLine(v) << "\n";
+		o << "# segments: " << file.segments.size() << "\n";
+		o << "x1,y1,x2,y2\n";
+		for (const auto& s : file.segments)
+			o << number(s.point1.x) << ',' << number(s.point1.y) << ',' << number(s.point2.x) << ','
+			  << number(s.point2.y) << '\n';
+	});
+}
+
+SegmentFile readSegmentsCsv(const std::string& path)
+{
+	std::ifstream in = openInput(path);
+	SegmentFile f;
+	std::string line;
+	bool first = true;
+	for (size_t n = 1; std::getline(in, line); n++)
+	{
+		const std::string t = trim(line);
+		if (t.empty()) continue;
+		if (t[0] == '#')
+		{
+			parseCsvComment(t, f);
+			continue;
+		}
+		parseCsvLine(path, n, t, first, f);
+		first = false;
+	}
+	f.meta.erase("segments");
+	return f;
+}
+
+void writeSegmentsGeoJson(const std::string& path, const SegmentFile& file)
+{
+	json j;
+	j["type"] = "FeatureCollection";
+	j["rpv"] = file.meta;
+	j["features"] = json::array();
+	for (size_t i = 0; i < file.segments.size(); i++) j["features"].push_back(featureOf(file.segments[i], i));
+	writeTextAtomically(path, [&](std::ostream& o) { o << j.dump(1) << "\n"; });
+}
+
+SegmentFile readSegmentsGeoJson(const std::string& path)
+{
+	std::ifstream in = openInput(path);
+	json j;
+	try
+	{
+		j = json::parse(in);
+	}
+	catch (const json::exception& e)
+	{
+		throw InputError(path, std::string("not valid JSON (") + e.what() + ")");
+	}
+	SegmentFile f;
+	try
+	{
+		addGeoJson(path, j, f);
+		if (j.is_object() && j.contains("rpv") && j["rpv"].is_object())
+			for (const auto& [k, v] : j["rpv"].items())
+				f.meta[k] = v.is_string() ? v.get<std::string>() : v.dump();
+	}
+	catch (const json::exception& e)
+	{
+		throw InputError(path, std::string("not a valid GeoJSON vector map (") + e.what() + ")");
+	}
+	return f;
+}
+
+SegmentFile readSegments(const std::string& path)
+{
+	std::ifstream in = openInput(path);
+	char c = 0;
+	while (in.get(c) && std::isspace(static_cast<unsigned char>(c))) {}
+	return c == '{' ? readSegmentsGeoJson(path) : readSegmentsCsv(path);
+}
+
+}  // namespace mrpt_rpv::io
