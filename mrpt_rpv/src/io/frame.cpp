@@ -1,6 +1,7 @@
 #include <mrpt_rpv/io/frame.h>
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -52,7 +53,7 @@ FrameTransform frameTransform(
 		  << o.y << ", " << o.phi << "])";
 	}
 	else
-		d << "mrpt (metres, COccupancyGridMap2D frame: x_min " << gx << ", y_min " << gy
+		d << std::setprecision(7) << "mrpt (metres, COccupancyGridMap2D frame: x_min " << gx << ", y_min " << gy
 		  << ", resolution " << grid.getResolution() << ")";
 	t.description = d.str();
 	return t;

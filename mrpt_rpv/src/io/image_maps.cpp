@@ -96,9 +96,13 @@ Pixels readPixels(const std::string& image, const std::string& named_by)
 	Pixels px;
 	const bool has_alpha = ch.size() == 2 || ch.size() == 4;
 	const size_t n_colour = has_alpha ? ch.size() - 1 : ch.size();
-	cv::Mat sum = cv::Mat::zeros(m.size(), CV_32F);
-	for (size_t i = 0; i < n_colour; i++) cv::accumulate(ch[i], sum);
-	sum.convertTo(px.grey, CV_8U, 1.0 / double(n_colour));
+	cv::Mat sum = cv::Mat::zeros(m.size(), CV_32F), c32;
+	for (size_t i = 0; i < n_colour; i++)
+	{
+		ch[i].convertTo(c32, CV_32F);
+		sum += c32;
+	}
+	sum.convertTo(px.grey, CV_8U, 1.0 / double(n_colour));  // rounds
 	px.alpha = has_alpha ? ch.back() : cv::Mat(m.size(), CV_8U, cv::Scalar(255));
 	return px;
 }

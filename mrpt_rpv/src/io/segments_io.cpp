@@ -3,6 +3,7 @@
 #include <mrpt_rpv/io/segments_io.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -158,7 +159,12 @@ void addGeoJson(const std::string& path, const json& j, SegmentFile& f)
 void writeSegmentsCsv(const std::string& path, const SegmentFile& file)
 {
 	writeTextAtomically(path, [&](std::ostream& o) {
-		for (const auto& [k, v] : file.meta) o << "# " << k << ": " << oneLine(v) << "\n";
+		// The usual keys first, in this order, then the others.
+		const std::vector<std::string> first = {"source", "format", "frame", "units", "tool", "options", "result"};
+		for (const auto& k : first)
+			if (file.meta.count(k)) o << "# " << k << ": " << oneLine(file.meta.at(k)) << "\n";
+		for (const auto& [k, v] : file.meta)
+			if (std::find(first.begin(), first.end(), k) == first.end()) o << "# " << k << ": " << oneLine(v) << "\n";
 		o << "# segments: " << file.segments.size() << "\n";
 		o << "x1,y1,x2,y2\n";
 		for (const auto& s : file.segments)

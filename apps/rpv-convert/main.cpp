@@ -1,0 +1,303 @@
+// rpv-convert: occupancy grid map files in, vector maps out. A thin shell
+// over mrpt_rpv::io: parse arguments, load, convert, report, exit code.
+#include <mrpt/3rdparty/tclap/CmdLine.h>
+#include <mrpt/version.h>
+#include <mrpt_rpv/io/atomic_file.h>
+#include <mrpt_rpv/io/convert.h>
+#include <mrpt_rpv/io/errors.h>
+#include <mrpt_rpv/io/options_io.h>
+#include <mrpt_rpv/io/progress_printer.h>
+#include <mrpt_rpv/version.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <csignal>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace io = mrpt_rpv::io;
+
+namespace
+{
+constexpr int kOk = 0, kFailure = 1, kBadInput = 2, kInterrupted = 130;
+const char* kTool = "rpv-convert";
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void onSigint(int) { g_interrupted = true; }
+
+/** Ctrl-C once: stop the evolution and write the best so far; twice: the
+ * default action (SA_RESETHAND), i.e. exit at once. */
+void installSigint()
+{
+	struct sigaction sa = {};
+	sa.sa_handler = onSigint;
+	sa.sa_flags = SA_RESETHAND;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, nullptr);
+}
+
+const char* kEpilogue = R"(
+INPUTS (detected by content and extension)
+   NAME.gridmap, NAME.gridmap.gz   serialized MRPT COccupancyGridMap2D
+   NAME.yaml / NAME.yml            ROS map_server YAML + its PGM/PNG image
+   NAME.png .pgm .bmp .jpg         plain image; needs --resolution
+                                   (and --origin, default 0,0)
+   FOLDER                          its YAMLs and gridmaps (and plain images
+                                   when --resolution is given)
+
+OUTPUTS (by the extension of each -o, repeatable)
+   .csv       x1,y1,x2,y2 in metres, header comments (source, frame, options)
+   .geojson   FeatureCollection of LineStrings (metres, map frame)
+   .svg       the grid as a picture with the segments over it (metres)
+   .png       the same overlay as a raster picture, north up
+   .dxf       AutoCAD R12 LINE entities in metres (LibreCAD, QCAD)
+   .3Dscene   MRPT scene (grid + CSetOfLines) for SceneViewer3D
+   .json      report: input, options, quality, generations, time, trace
+   In -o, --out-dir and --plot, {name} is the map's name.
+
+EXIT CODES
+   0 ok, 1 failure (e.g. an output folder that cannot be written),
+   2 usage error or bad input (nothing is written), 130 interrupted (Ctrl-C:
+   the best result so far is written).
+)";
+
+/** TCLAP output: long help on stdout with our epilogue; a short error on
+ * stderr that the caller can tell from --help. */
+class CliOutput : public TCLAP::StdOutput
+{
+   public:
+	bool failed = false;
+	void usage(TCLAP::CmdLineInterface& c) override
+	{
+		TCLAP::StdOutput::usage(c);
+		std::cout << kEpilogue << std::endl;
+	}
+	void failure(TCLAP::CmdLineInterface&, TCLAP::ArgException& e) override
+	{
+		failed = true;
+		std::cerr << kTool << ": " << e.error() << (e.argId().empty() ? "" : " (" + e.argId() + ")")
+				  << "\nTry '" << kTool << " --help'." << std::endl;
+	}
+};
+
+/** The command line, parsed. */
+struct Cli
+{
+	std::vector<std::string> inputs, outputs;
+	std::string out_dir, formats, plot, config, origin, image_mode, scale, frame;
+	/** Option overrides: flag (for messages), INI key, value. */
+	struct Override
+	{
+		std::string flag, key, value;
+	};
+	std::vector<Override> overrides;
+	double resolution = 0;
+	bool negate = false, dump_config = false, quiet = false;
+};
+
+std::string versionText()
+{
+	return std::string(MRPT_RPV_VERSION_STRING) + " (" + MRPT_version_str + ")";
+}
+
+/** Parses argv; returns -1 to go on, else the exit code. */
+int parseCli(int argc, char** argv, Cli& cli)
+{
+	TCLAP::CmdLine cmd("Turns occupancy grid map files into wall segments (vector maps) with the "
+					   "evolutionary algorithm of Delchev & Birk.", ' ', versionText());
+	CliOutput out;
+	cmd.setOutput(&out);
+	using S = TCLAP::ValueArg<std::string>;
+	TCLAP::MultiArg<std::string> o("o", "output", "Output file; the format is chosen by its extension (see OUTPUTS). Repeatable.", false, "FILE", cmd);
+	S out_dir("", "out-dir", "Write DIR/{name}.EXT for every input map and every extension of --formats.", false, "", "DIR", cmd);
+	S formats("", "formats", "Extensions written by --out-dir (default: csv,geojson,svg,json).", false, "csv,geojson,svg,json", "LIST", cmd);
+	S plot("", "plot", "Plot best and mean fitness over generations (.svg or .png).", false, "", "FILE", cmd);
+	S config("", "config", "INI file with the options in section [RPV] (see --dump-config).", false, "", "FILE.ini", cmd);
+	S mode("", "mode", "Override option mode: paper | weighted.", false, "", "MODE", cmd);
+	S seed("", "seed", "Override option seed (same seed = same result).", false, "", "N", cmd);
+	S max_s("", "max-seconds", "Override option max_seconds (0: no time limit).", false, "", "S", cmd);
+	S max_g("", "max-generations", "Override option max_generations (0: no limit).", false, "", "N", cmd);
+	S penalty("", "line-penalty", "Override option line_penalty (fitness cost per line).", false, "", "X", cmd);
+	TCLAP::SwitchArg dump("", "dump-config", "Print the effective options as a complete INI file and exit.", cmd, false);
+	TCLAP::ValueArg<double> res("", "resolution", "Plain images: metres per pixel.", false, 0, "M", cmd);
+	S origin("", "origin", "Plain images: metres of the lower-left corner, as in a ROS YAML (default 0,0).", false, "0,0", "X,Y", cmd);
+	S image_mode("", "image-mode", "Plain images: trinary | scale | raw, as ROS map_server's mode (default trinary).", false, "trinary", "MODE", cmd);
+	TCLAP::SwitchArg negate("", "negate", "Plain images: black is free, white occupied.", cmd, false);
+	S scale("", "scale-semantics", "Meaning of 'mode: scale': mrpt (p_free = grey/255, as MRPT's loader) or ros (map_server: linear between the thresholds). Default mrpt.", false, "mrpt", "mrpt|ros", cmd);
+	S frame("", "frame", "Frame of the outputs: mrpt (the COccupancyGridMap2D's; default) or yaml (exact YAML origin and yaw).", false, "mrpt", "mrpt|yaml", cmd);
+	TCLAP::SwitchArg quiet("q", "quiet", "No progress or summary; errors, warnings and the elapsed_ms line remain.", cmd, false);
+	TCLAP::UnlabeledMultiArg<std::string> inputs("maps", "Map files or folders (see INPUTS).", false, "MAP", cmd);
+	if (!cmd.parse(argc, argv)) return out.failed ? kBadInput : kOk;
+	cli = {inputs.getValue(), o.getValue(), out_dir.getValue(), formats.getValue(), plot.getValue(),
+		config.getValue(), origin.getValue(), image_mode.getValue(), scale.getValue(), frame.getValue(), {},
+		res.getValue(), negate.getValue(), dump.getValue(), quiet.getValue()};
+	for (auto [arg, key] : {std::pair{&mode, "mode"}, {&seed, "seed"}, {&max_s, "max_seconds"},
+			 {&max_g, "max_generations"}, {&penalty, "line_penalty"}})
+		if (arg->isSet()) cli.overrides.push_back({"--" + arg->getName(), key, arg->getValue()});
+	return -1;
+}
+
+void warn(const std::string& s) { std::cerr << kTool << ": warning: " << s << "\n"; }
+
+/** Defaults <- --config <- flags, validated. Throws InputError. */
+mrpt_rpv::Options effectiveOptions(const Cli& cli)
+{
+	mrpt_rpv::Options opts;
+	std::vector<std::string> warnings;
+	if (!cli.config.empty()) io::loadOptionsFile(cli.config, opts, &warnings);
+	for (const auto& w : warnings) warn(w);
+	for (const auto& o : cli.overrides)
+	{
+		try
+		{
+			io::setOption(opts, o.key, o.value);
+		}
+		catch (const std::invalid_argument& e)
+		{
+			throw io::InputError(o.flag, e.what());
+		}
+	}
+	try
+	{
+		opts.validate();
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw io::InputError(std::string("options") + (cli.config.empty() ? "" : " (" + cli.config + ")"), e.what());
+	}
+	return opts;
+}
+
+std::vector<std::string> splitList(const std::string& s)
+{
+	std::vector<std::string> out;
+	std::stringstream ss(s);
+	for (std::string f; std::getline(ss, f, ',');)
+		if (!f.empty()) out.push_back(f[0] == '.' ? f.substr(1) : f);
+	return out;
+}
+
+io::LoadOptions loadOptions(const Cli& cli)
+{
+	io::LoadOptions lo;
+	lo.resolution = cli.resolution;
+	double x = 0, y = 0;
+	char comma = 0, extra = 0;
+	std::istringstream in(cli.origin);
+	if (!(in >> x >> comma >> y) || comma != ',' || (in >> extra))
+		throw io::InputError("--origin", "'" + cli.origin + "' is not X,Y (metres)");
+	lo.origin = {x, y};
+	lo.image.negate = cli.negate;
+	try
+	{
+		lo.image.mode = io::imageModeFromString(cli.image_mode);
+		lo.image.scale = io::scaleSemanticsFromString(cli.scale);
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw io::InputError("--image-mode/--scale-semantics", e.what());
+	}
+	return lo;
+}
+
+io::OutputFrame outputFrame(const Cli& cli)
+{
+	try
+	{
+		return io::outputFrameFromString(cli.frame);
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw io::InputError("--frame", e.what());
+	}
+}
+
+/** Every map, loaded before anything is written, so that bad input writes
+ * nothing. */
+std::vector<io::LoadedMap> loadAll(const std::vector<io::ConvertJob>& jobs, const io::LoadOptions& lo)
+{
+	std::vector<io::LoadedMap> maps;
+	for (const auto& j : jobs)
+	{
+		if (io::detectMapFormat(j.input) == io::MapFormat::Image && lo.resolution <= 0)
+			throw io::InputError(j.input, "a plain image needs --resolution M (metres per pixel) and optionally --origin X,Y");
+		maps.push_back(io::loadMap(j.input, lo));
+		for (const auto& w : maps.back().info.warnings) warn(w);
+	}
+	return maps;
+}
+
+void report(const io::LoadedMap& m, const io::ConvertOutcome& out, const Cli& cli)
+{
+	// The shared evaluation scripts read this line: keep its format.
+	std::cerr << "elapsed_ms: " << std::llround(out.vectorize_ms) << "\n";
+	if (out.result.stop_reason == mrpt_rpv::StopReason::NothingToDo)
+		std::cerr << m.info.path << ": the map holds no occupied or free cells (all unknown): 0 segments\n";
+	if (cli.quiet) return;
+	char q[160];
+	std::snprintf(q, sizeof(q), ", F1 %.3f (recall %.3f, precision %.3f)", out.quality.f1, out.quality.recall, out.quality.precision);
+	std::cerr << m.info.path << ": " << out.result.summary() << q << "\n";
+	for (const auto& w : out.written) std::cerr << "  wrote " << w << "\n";
+}
+
+int run(const Cli& cli)
+{
+	const mrpt_rpv::Options opts = effectiveOptions(cli);
+	if (cli.dump_config)
+	{
+		std::cout << io::optionsIni(opts);
+		return kOk;
+	}
+	if (cli.inputs.empty()) throw io::InputError(kTool, "no input map (see --help)");
+	for (const auto& in : cli.inputs)
+		if (in.rfind("-", 0) == 0 && !std::filesystem::exists(in))
+			throw io::InputError(in, "unknown option (see --help)");
+	const io::LoadOptions lo = loadOptions(cli);
+	const io::OutputFrame frame = outputFrame(cli);
+	std::vector<std::string> notes;
+	const auto inputs = io::expandInputs(cli.inputs, lo.resolution > 0, &notes);
+	for (const auto& n : notes)
+		if (!cli.quiet) std::cerr << n << "\n";
+	const auto jobs = io::planJobs(inputs, {cli.outputs, cli.plot, cli.out_dir, cli.out_dir.empty() ? std::vector<std::string>{} : splitList(cli.formats)});
+	const auto maps = loadAll(jobs, lo);
+	for (const auto& o : io::allOutputs(jobs)) io::prepareOutputFolder(o);
+	for (size_t i = 0; i < jobs.size() && !g_interrupted; i++)
+	{
+		io::ProgressPrinter progress(std::cerr, io::ProgressPrinter::styleFor(STDERR_FILENO, cli.quiet), io::mapName(jobs[i].input), &g_interrupted);
+		const auto out = io::convert(maps[i], jobs[i], opts, frame, std::ref(progress), std::string(kTool) + " " + MRPT_RPV_VERSION_STRING);
+		progress.finish();
+		report(maps[i], out, cli);
+	}
+	if (!g_interrupted) return kOk;
+	std::cerr << kTool << ": interrupted: the best result so far was written\n";
+	return kInterrupted;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	Cli cli;
+	if (const int code = parseCli(argc, argv, cli); code >= 0) return code;
+	installSigint();
+	try
+	{
+		return run(cli);
+	}
+	catch (const io::InputError& e)
+	{
+		std::cerr << kTool << ": " << e.what() << "\n";
+		return kBadInput;
+	}
+	catch (const std::invalid_argument& e)
+	{
+		std::cerr << kTool << ": " << e.what() << "\n";
+		return kBadInput;
+	}
+	catch (const std::exception& e)
+	{
+		std::cerr << kTool << ": " << e.what() << "\n";
+		return kFailure;
+	}
+}
