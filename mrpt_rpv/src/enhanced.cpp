@@ -166,6 +166,141 @@ std::vector<Tile> makeTiles(const CellRect& roi, const Options& o)
 	return tiles;
 }
 
+/** Lines in buckets of kB x kB cells (each line in every bucket its
+ * bounding box touches), for "which lines are near here" queries. */
+class LineBuckets
+{
+   public:
+	static constexpr int kB = 16;
+	LineBuckets(const CellRect& roi) : m_roi(roi), m_nx(roi.width() / kB + 1), m_ny(roi.height() / kB + 1), m_b(size_t(m_nx) * m_ny) {}
+	void insert(size_t id, const Line& l)
+	{
+		forBuckets(bboxOf(l, 0), [&](std::vector<size_t>& b) { b.push_back(id); });
+	}
+	/** Ids of the lines whose bucket touches r (may repeat, may be dead). */
+	std::vector<size_t> near(const CellRect& r) const
+	{
+		std::vector<size_t> out;
+		forBuckets(r, [&](const std::vector<size_t>& b) { out.insert(out.end(), b.begin(), b.end()); });
+		std::sort(out.begin(), out.end());
+		out.erase(std::unique(out.begin(), out.end()), out.end());
+		return out;
+	}
+	static CellRect bboxOf(const Line& l, double margin)
+	{
+		return {int(std::floor(std::min(l.p1.u, l.p2.u) - margin)), int(std::floor(std::min(l.p1.v, l.p2.v) - margin)),
+				int(std::ceil(std::max(l.p1.u, l.p2.u) + margin)) + 1, int(std::ceil(std::max(l.p1.v, l.p2.v) + margin)) + 1};
+	}
+
+   private:
+	template <typename F>
+	void forBuckets(const CellRect& r, F&& f) const
+	{
+		const int bx0 = std::clamp((r.x0 - m_roi.x0) / kB, 0, m_nx - 1), bx1 = std::clamp((r.x1 - m_roi.x0) / kB, 0, m_nx - 1);
+		const int by0 = std::clamp((r.y0 - m_roi.y0) / kB, 0, m_ny - 1), by1 = std::clamp((r.y1 - m_roi.y0) / kB, 0, m_ny - 1);
+		for (int y = by0; y <= by1; y++)
+			for (int x = bx0; x <= bx1; x++) f(m_b[size_t(x) + size_t(y) * size_t(m_nx)]);
+	}
+	template <typename F>
+	void forBuckets(const CellRect& r, F&& f)
+	{
+		const int bx0 = std::clamp((r.x0 - m_roi.x0) / kB, 0, m_nx - 1), bx1 = std::clamp((r.x1 - m_roi.x0) / kB, 0, m_nx - 1);
+		const int by0 = std::clamp((r.y0 - m_roi.y0) / kB, 0, m_ny - 1), by1 = std::clamp((r.y1 - m_roi.y0) / kB, 0, m_ny - 1);
+		for (int y = by0; y <= by1; y++)
+			for (int x = bx0; x <= bx1; x++) f(m_b[size_t(x) + size_t(y) * size_t(m_nx)]);
+	}
+	CellRect m_roi;
+	int m_nx, m_ny;
+	std::vector<std::vector<size_t>> m_b;
+};
+
+CellRect unite(const CellRect& a, const CellRect& b)
+{
+	return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
+
+/** Joins the tiles' lines into one vector map: collinear pieces that meet
+ * (across a tile border, or overlapping in the margins) are merged, and
+ * lines that do not pay for themselves are dropped, each change accepted
+ * only if it lowers the coverage fitness of its neighbourhood. */
+Program stitch(const EvidenceMap& map, const CoverageParams& cp, const FitParams& fp, const Program& in)
+{
+	std::vector<Line> lines = in.lines;
+	std::vector<bool> alive(lines.size(), true);
+	LineBuckets buckets(map.roi());
+	for (size_t i = 0; i < lines.size(); i++) buckets.insert(i, lines[i]);
+	const double reach = cp.cover_outer + 1;
+	// F of the neighbourhood `area` with the alive lines near it, where
+	// `skip` are left out and `extra` added.
+	auto localF = [&](const CellRect& area, const std::vector<size_t>& skip, const std::vector<Line>& extra) {
+		const CoverageProblem local(map, map.cellsIn(area), cp);
+		Program p;
+		for (size_t id : buckets.near(area))
+			if (alive[id] && std::find(skip.begin(), skip.end(), id) == skip.end()) p.lines.push_back(lines[id]);
+		p.lines.insert(p.lines.end(), extra.begin(), extra.end());
+		return local.evaluate(p).fitness;
+	};
+	const double sin_max = std::sin(fp.merge_angle_rad);
+	for (int pass = 0; pass < 4; pass++)
+	{
+		bool changed = false;
+		for (size_t i = 0; i < lines.size(); i++)
+		{
+			if (!alive[i]) continue;
+			const Line a = lines[i];
+			const double la = std::hypot(a.p2.u - a.p1.u, a.p2.v - a.p1.v);
+			const double du = la > 0 ? (a.p2.u - a.p1.u) / la : 1, dv = la > 0 ? (a.p2.v - a.p1.v) / la : 0;
+			for (size_t j : buckets.near(LineBuckets::bboxOf(a, fp.gap + 2)))
+			{
+				if (j == i || !alive[j]) continue;
+				const Line b = lines[j];
+				const double lb = std::hypot(b.p2.u - b.p1.u, b.p2.v - b.p1.v);
+				if (lb > 0 && std::abs(du * (b.p2.v - b.p1.v) - dv * (b.p2.u - b.p1.u)) / lb > sin_max) continue;
+				double t0 = 1e300, t1 = -1e300, lat = 0;
+				for (const CellPoint& q : {b.p1, b.p2})
+				{
+					const double qu = q.u - a.p1.u, qv = q.v - a.p1.v, t = qu * du + qv * dv;
+					lat = std::max(lat, std::abs(-qu * dv + qv * du));
+					t0 = std::min(t0, t);
+					t1 = std::max(t1, t);
+				}
+				if (lat > 2 * fp.band || std::max({0.0, t0 - la, -t1}) > fp.gap + 1) continue;
+				// The merged line: least squares on the cells both explain.
+				const CellRect area = unite(LineBuckets::bboxOf(a, reach), LineBuckets::bboxOf(b, reach));
+				std::vector<EvidenceCell> sup;
+				for (const EvidenceCell& c : map.cellsIn(area))
+					if (distanceToLine(c.u, c.v, a) <= fp.band || distanceToLine(c.u, c.v, b) <= fp.band) sup.push_back(c);
+				const std::optional<Line> m = fitSegment(sup);
+				if (!m) continue;
+				const CellRect region = unite(area, LineBuckets::bboxOf(*m, reach));
+				if (localF(region, {i, j}, {*m}) >= localF(region, {}, {})) continue;
+				alive[i] = alive[j] = false;
+				lines.push_back(*m);
+				alive.push_back(true);
+				buckets.insert(lines.size() - 1, *m);
+				changed = true;
+				break;
+			}
+		}
+		// Lines that cost more than they explain, now that neighbours merged.
+		for (size_t i = 0; i < lines.size(); i++)
+		{
+			if (!alive[i]) continue;
+			const CellRect area = LineBuckets::bboxOf(lines[i], reach);
+			if (localF(area, {i}, {}) < localF(area, {}, {}))
+			{
+				alive[i] = false;
+				changed = true;
+			}
+		}
+		if (!changed) break;
+	}
+	Program out;
+	for (size_t i = 0; i < lines.size(); i++)
+		if (alive[i]) out.lines.push_back(lines[i]);
+	return out;
+}
+
 // The part of l inside the core (the half-open cell rectangle as a closed
 // rectangle of cell-edge coordinates), if any.
 std::optional<Line> clipToCore(Line l, const CellRect& core)
@@ -256,6 +391,7 @@ Result vectorizeEnhanced(
 
 	Program all;
 	for (const auto& tl : tile_lines) all.lines.insert(all.lines.end(), tl.begin(), tl.end());
+	if (!cancelled) all = stitch(map, cp, fp, all);
 	for (const auto& oc : outcomes)
 	{
 		r.generations += oc.generations;

@@ -60,7 +60,7 @@ struct CellRect
 /** The parameters of the coverage fitness (from Options). */
 struct CoverageParams
 {
-	double line_cost = 6.0;	 //!< lambda, in cells of full-weight evidence
+	double line_cost = 4.0;	 //!< lambda, in cells of full-weight evidence
 	double cover_inner = 1.0;  //!< rho_c = 0 within this distance (cells)
 	double cover_outer = 2.5;  //!< rho_c = 1 beyond this distance
 	double precision_weight = 3.0;	//!< mu

@@ -66,7 +66,7 @@ struct Options : public mrpt::config::CLoadableOptions
 	/** Cost of one line, in cells of full-weight wall evidence: a line must
 	 * explain more wall than this to pay for itself. Larger = fewer, longer
 	 * segments; smaller = more detail (pillars, clutter). */
-	double line_cost = 6.0;
+	double line_cost = 4.0;
 	/** A wall cell within cover_inner cells of a line is explained; beyond
 	 * cover_outer it is not; linear in between. */
 	double cover_inner = 1.0;
