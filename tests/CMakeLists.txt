@@ -3,7 +3,9 @@ include(GoogleTest)
 
 # One executable per module test file; all share test_util.h.
 set(RPV_UNIT_TESTS
+  coverage_test
   distance_test
+  enhanced_test
   geometry_test
   lse_arena_test
   metrics_test

@@ -9,10 +9,10 @@
 
 namespace mrpt_rpv
 {
-CoverageParams CoverageParams::FromOptions(const Options& o)
+CoverageParams CoverageParams::FromOptions(const Options& o, double resolution)
 {
 	CoverageParams p;
-	p.line_cost = o.line_cost;
+	p.line_cost = o.line_cost / resolution;
 	p.cover_inner = o.cover_inner;
 	p.cover_outer = o.cover_outer;
 	p.precision_weight = o.precision_weight;

@@ -270,7 +270,7 @@ Program stitch(const EvidenceMap& map, const CoverageParams& cp, const FitParams
 				std::vector<EvidenceCell> sup;
 				for (const EvidenceCell& c : map.cellsIn(area))
 					if (distanceToLine(c.u, c.v, a) <= fp.band || distanceToLine(c.u, c.v, b) <= fp.band) sup.push_back(c);
-				const std::optional<Line> m = fitSegment(sup);
+				const std::optional<Line> m = fitSegment(sup, 0.75);
 				if (!m) continue;
 				const CellRect region = unite(area, LineBuckets::bboxOf(*m, reach));
 				if (localF(region, {i, j}, {*m}) >= localF(region, {}, {})) continue;
@@ -325,7 +325,7 @@ Result vectorizeEnhanced(
 		r.trace.push_back({0, r.elapsed_s, 0, 0});
 		return r;
 	}
-	const CoverageParams cp = CoverageParams::FromOptions(o);
+	const CoverageParams cp = CoverageParams::FromOptions(o, grid.getResolution());
 	const FitParams fp = FitParams::FromOptions(o);
 	std::vector<Tile> tiles;
 	for (const Tile& t : makeTiles(map.roi(), o))

@@ -22,6 +22,9 @@ FitParams FitParams::FromOptions(const Options& o)
 
 namespace
 {
+// Cells farther than this from a first fit are left out of the refit.
+constexpr double kTrim = 0.75;
+
 struct Dir
 {
 	double u, v;
@@ -105,8 +108,20 @@ std::optional<size_t> roulette(const std::vector<double>& w, Rng& rng)
 }
 }  // namespace
 
-std::optional<Line> fitSegment(const std::vector<EvidenceCell>& cells)
+std::optional<Line> fitSegment(const std::vector<EvidenceCell>& cells, double trim)
 {
+	if (trim > 0)
+	{
+		const auto first = fitSegment(cells);
+		if (!first) return first;
+		const double du = first->p2.u - first->p1.u, dv = first->p2.v - first->p1.v, n = std::hypot(du, dv);
+		std::vector<EvidenceCell> kept;
+		for (const auto& c : cells)
+			if (std::abs(-(c.u - first->p1.u) * dv + (c.v - first->p1.v) * du) / n <= trim) kept.push_back(c);
+		if (kept.size() == cells.size()) return first;
+		const auto again = fitSegment(kept);
+		return again ? again : first;
+	}
 	double sw = 0, su = 0, sv = 0;
 	for (const auto& c : cells)
 	{
@@ -244,11 +259,11 @@ std::optional<Line> growLine(const EnhancedContext& ctx, size_t seed)
 			best = d;
 		}
 	}
-	std::optional<Line> fit = fitSegment(gather(cells, walkWall(ctx, {s.u, s.v}, best, ctx.fit.band, ctx.fit.gap)));
+	std::optional<Line> fit = fitSegment(gather(cells, walkWall(ctx, {s.u, s.v}, best, ctx.fit.band, ctx.fit.gap)), kTrim);
 	if (!fit) return std::nullopt;
 	// Once more along the fitted line, from its middle.
 	const CellPoint mid{(fit->p1.u + fit->p2.u) / 2, (fit->p1.v + fit->p2.v) / 2};
-	std::optional<Line> refit = fitSegment(gather(cells, walkWall(ctx, mid, direction(*fit), ctx.fit.band, ctx.fit.gap)));
+	std::optional<Line> refit = fitSegment(gather(cells, walkWall(ctx, mid, direction(*fit), ctx.fit.band, ctx.fit.gap)), kTrim);
 	Line out = refit ? *refit : *fit;
 	out.thickness = 1;
 	return clampLine(out, ctx.bounds);
@@ -319,7 +334,7 @@ std::optional<State> opMerge(const EnhancedContext& ctx, const State& s, Rng& rn
 	std::vector<size_t> sup = tightSupport(ctx, s, i);
 	const std::vector<size_t> sj = tightSupport(ctx, s, *best);
 	sup.insert(sup.end(), sj.begin(), sj.end());
-	std::optional<Line> merged = fitSegment(gather(ctx.problem.cells(), sup));
+	std::optional<Line> merged = fitSegment(gather(ctx.problem.cells(), sup), kTrim);
 	if (!merged) return std::nullopt;
 	return replace(ctx, s, {i, *best}, {*merged});
 }
@@ -351,7 +366,7 @@ std::optional<State> opSplit(const EnhancedContext& ctx, const State& s, Rng& rn
 	for (size_t k = 0; k < proj.size(); k++) (k < cut ? left : right).push_back(cells[proj[k].second]);
 	std::vector<Line> parts;
 	for (const auto* part : {&left, &right})
-		if (auto f = fitSegment(*part)) parts.push_back(*f);
+		if (auto f = fitSegment(*part, kTrim)) parts.push_back(*f);
 	if (parts.empty()) return std::nullopt;
 	return replace(ctx, s, {i}, parts);
 }
@@ -397,7 +412,7 @@ std::optional<State> opPolish(const EnhancedContext& ctx, const State& s, Rng& r
 {
 	if (s.program.empty()) return std::nullopt;
 	const size_t i = rng.index(uint32_t(s.program.size()));
-	const auto f = fitSegment(gather(ctx.problem.cells(), tightSupport(ctx, s, i)));
+	const auto f = fitSegment(gather(ctx.problem.cells(), tightSupport(ctx, s, i)), kTrim);
 	if (!f) return std::nullopt;
 	return replace(ctx, s, {i}, {*f});
 }

@@ -125,7 +125,7 @@ const std::vector<KeyDef>& keyDefs()
 		def("confident_level", &Options::confident_level, "weighted: |2p-1| >= this weighs 1"),
 		def("faint_offset", &Options::faint_offset, "weighted: extra distance of a faint cell, cells"),
 		def("unknown_draw_weight", &Options::unknown_draw_weight, "weighted: cost of drawing over unknown, 0..1"),
-		def("line_cost", &Options::line_cost, "enhanced: cost of a line, cells of wall evidence"),
+		def("line_cost", &Options::line_cost, "enhanced: cost of a line, metres of wall it must explain"),
 		def("cover_inner", &Options::cover_inner, "enhanced: wall cell explained within this, cells"),
 		def("cover_outer", &Options::cover_outer, "enhanced: wall cell unexplained beyond this, cells"),
 		def("precision_weight", &Options::precision_weight, "enhanced: cost per cell of line off the walls"),
@@ -241,7 +241,7 @@ void Options::validate() const
 	require(max_generations > 0 || max_seconds > 0 || stagnation_generations > 0 || fitness_threshold > 0,
 		"max_generations", "no stop rule: set max_generations, max_seconds, stagnation_generations or fitness_threshold");
 	require(trace_max_points >= 2, "trace_max_points", "must be >= 2");
-	require(finite(line_cost) && line_cost >= 0, "line_cost", "must be >= 0");
+	require(finite(line_cost) && line_cost >= 0 && line_cost <= 1000, "line_cost", "must be in [0, 1000] metres");
 	require(cover_inner >= 0 && cover_inner <= 50, "cover_inner", "must be in [0, 50] cells");
 	require(cover_outer > cover_inner && cover_outer <= 50, "cover_outer", "must be in (cover_inner, 50] cells");
 	require(finite(precision_weight) && precision_weight >= 0, "precision_weight", "must be >= 0");

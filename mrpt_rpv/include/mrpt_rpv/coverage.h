@@ -19,9 +19,10 @@
 // Scale: the empty Program costs W_E = sum w(c). The true walls cost about
 // lambda n_walls (every wall cell covered, every line on a wall), so they win
 // whenever lambda < W_E / n_walls, i.e. when a wall holds on average more
-// evidence than lambda cells: independent of the map's size, and of its
-// resolution once lambda is below the evidence of the shortest walls of
-// interest (see Options::line_cost).
+// evidence than lambda cells: independent of the map's size. lambda is set in
+// metres of wall (Options::line_cost / resolution cells): walls in grid maps
+// are a few cells thick whatever the resolution, so their evidence per metre
+// grows as 1 / resolution, and so does lambda.
 #pragma once
 
 #include <mrpt_rpv/types.h>
@@ -60,16 +61,18 @@ struct CellRect
 /** The parameters of the coverage fitness (from Options). */
 struct CoverageParams
 {
-	double line_cost = 4.0;	 //!< lambda, in cells of full-weight evidence
-	double cover_inner = 1.0;  //!< rho_c = 0 within this distance (cells)
-	double cover_outer = 2.5;  //!< rho_c = 1 beyond this distance
+	double line_cost = 3.0;	 //!< lambda, in cells of full-weight evidence
+	double cover_inner = 2.0;  //!< rho_c = 0 within this distance (cells)
+	double cover_outer = 3.0;  //!< rho_c = 1 beyond this distance
 	double precision_weight = 3.0;	//!< mu
 	double precision_inner = 1.5;  //!< rho_p = 0 within this distance
 	double precision_outer = 2.5;  //!< rho_p = 1 beyond this distance
 	double unknown_line_weight = 0.3;  //!< m(q) over unknown space
 	double sample_step = 1.0;  //!< spacing of the points of a line, cells
 
-	static CoverageParams FromOptions(const Options& o);
+	/** From the options, for a grid of `resolution` m/cell (line_cost is
+	 * given in metres of wall there). */
+	static CoverageParams FromOptions(const Options& o, double resolution);
 	/** rho_c(d). */
 	double coverCost(double d) const
 	{

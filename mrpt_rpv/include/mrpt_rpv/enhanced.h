@@ -27,8 +27,10 @@ struct FitParams
 
 /** Weighted total least squares: the line through the weighted centroid of
  * the cells along their principal axis, cut to the extent of their
- * projections. nullopt for fewer than 2 cells or no extent. */
-std::optional<Line> fitSegment(const std::vector<EvidenceCell>& cells);
+ * projections. With trim > 0, fitted again without the cells farther than
+ * `trim` from the first line (e.g. the cells of a crossing wall at a
+ * junction). nullopt for fewer than 2 cells or no extent. */
+std::optional<Line> fitSegment(const std::vector<EvidenceCell>& cells, double trim = 0);
 
 /** Fast neighbourhood queries over the cells of a CoverageProblem. */
 class CellIndex

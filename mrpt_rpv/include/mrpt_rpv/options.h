@@ -63,14 +63,16 @@ struct Options : public mrpt::config::CLoadableOptions
 	double unknown_draw_weight = 0.1;
 
 	// --- enhanced mode: the coverage fitness (coverage.h) ---------------------
-	/** Cost of one line, in cells of full-weight wall evidence: a line must
-	 * explain more wall than this to pay for itself. Larger = fewer, longer
-	 * segments; smaller = more detail (pillars, clutter). */
-	double line_cost = 4.0;
+	/** Cost of one line, in metres of wall: a line must explain more wall
+	 * (cells of full-weight evidence times the resolution) than this to pay
+	 * for itself. Larger = fewer, longer segments; smaller = more detail
+	 * (pillars, clutter). 0.15 m = 3 cells at 0.05 m/cell. */
+	double line_cost = 0.15;
 	/** A wall cell within cover_inner cells of a line is explained; beyond
-	 * cover_outer it is not; linear in between. */
-	double cover_inner = 1.0;
-	double cover_outer = 2.5;
+	 * cover_outer it is not; linear in between. One line explains a wall of
+	 * up to 2 cover_inner + 1 cells thickness (or a double wall). */
+	double cover_inner = 2.0;
+	double cover_outer = 3.0;
 	/** Weight of line length drawn away from the walls, per cell of length. */
 	double precision_weight = 3.0;
 	/** A point of a line within precision_inner cells of a wall cell costs
