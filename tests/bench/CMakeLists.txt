@@ -24,4 +24,14 @@ if(RPV_BUILD_BENCH)
   add_executable(rpv-synth rpv-synth.cpp)
   target_link_libraries(rpv-synth PRIVATE rpv_synth mrpt_rpv::mrpt_rpv mrpt::tclap)
   rpv_set_warnings(rpv-synth)
+
+  add_executable(rpv-bench-quality
+    bench_quality.cpp
+    peers.cpp
+    plot.cpp
+  )
+  target_link_libraries(rpv-bench-quality PRIVATE
+    rpv_synth mrpt_rpv::mrpt_rpv mrpt::tclap ${OpenCV_LIBS})
+  target_include_directories(rpv-bench-quality SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  rpv_set_warnings(rpv-bench-quality)
 endif()
