@@ -35,6 +35,10 @@ set_target_properties(mrpt_rpv PROPERTIES
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 rpv_set_warnings(mrpt_rpv)
 
+# Scan matching and map merging against segments: part of the core
+# library (no file I/O), in their own files.
+include(${CMAKE_CURRENT_SOURCE_DIR}/matching.cmake OPTIONAL)
+
 # The I/O library (map loaders, vector-map readers and writers), kept out of
 # the core: target mrpt_rpv_io, alias mrpt_rpv::io.
 include(${CMAKE_CURRENT_SOURCE_DIR}/io.cmake OPTIONAL)
