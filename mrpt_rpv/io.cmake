@@ -26,12 +26,15 @@ set_target_properties(mrpt_rpv_io PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_compile_features(mrpt_rpv_io PUBLIC cxx_std_17)
-# nlohmann-json is header-only and stays out of the public headers: only the
-# build needs it, so consumers of the installed package do not.
 target_link_libraries(mrpt_rpv_io
   PUBLIC mrpt_rpv::mrpt_rpv
-  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> ${OpenCV_LIBS})
-target_include_directories(mrpt_rpv_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  PRIVATE ${OpenCV_LIBS})
+# nlohmann-json is header-only and stays out of the public headers: take its
+# include path only, so that the link interface (exported for static builds,
+# from the build tree and the install) does not name its target and
+# consumers need not find it.
+target_include_directories(mrpt_rpv_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS}
+  $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
 rpv_set_warnings(mrpt_rpv_io)
 
 install(TARGETS mrpt_rpv_io EXPORT mrpt_rpv-targets

@@ -19,3 +19,10 @@ foreach(t ${RPV_IO_TESTS})
   rpv_set_warnings(io_${t})
   gtest_discover_tests(io_${t} TEST_PREFIX "io." DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# find_package(mrpt_rpv) from the build tree gives mrpt_rpv::io too.
+add_test(NAME io.consumer_build_tree
+  COMMAND sh -c "rm -rf \"$1\" && cmake -S \"$2\" -B \"$1\" -DCMAKE_BUILD_TYPE=Release -Dmrpt_rpv_DIR=\"$3\" >/dev/null && cmake --build \"$1\" >/dev/null && \"$1/io_consumer\" \"$4\" \"$1/x.csv\""
+    sh ${CMAKE_CURRENT_BINARY_DIR}/consumer ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR}/share/maps/lse_arena.yaml)
+set_tests_properties(io.consumer_build_tree PROPERTIES TIMEOUT 300)
