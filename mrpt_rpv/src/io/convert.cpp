@@ -3,6 +3,7 @@
 #include <mrpt_rpv/io/convert.h>
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/outputs.h>
+#include "text_util.h"
 
 #include <algorithm>
 #include <chrono>
@@ -14,19 +15,10 @@ namespace fs = std::filesystem;
 
 namespace mrpt_rpv::io
 {
+using namespace detail;
+
 namespace
 {
-std::string lower(std::string s)
-{
-	std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-	return s;
-}
-
-bool endsWith(const std::string& s, const std::string& tail)
-{
-	return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 bool isYamlName(const std::string& f) { return endsWith(lower(f), ".yaml") || endsWith(lower(f), ".yml"); }
 bool isGridmapName(const std::string& f)
 {

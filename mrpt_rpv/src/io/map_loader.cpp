@@ -5,6 +5,7 @@
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/map_loader.h>
+#include "text_util.h"
 
 #include <algorithm>
 #include <array>
@@ -16,6 +17,8 @@ namespace fs = std::filesystem;
 
 namespace mrpt_rpv::io
 {
+using namespace detail;
+
 std::string toString(MapFormat f)
 {
 	switch (f)
@@ -34,15 +37,7 @@ using Head = std::array<unsigned char, 64>;
 
 std::string lowerExtension(const std::string& path)
 {
-	std::string e = fs::path(path).extension().string();
-	std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-	return e;
-}
-
-bool endsWith(const std::string& s, const std::string& tail)
-{
-	return s.size() >= tail.size() &&
-		   s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+	return lower(fs::path(path).extension().string());
 }
 
 // The first bytes of an existing, non-empty regular file; n = bytes read.
@@ -198,10 +193,8 @@ LoadedMap loadGridmap(const std::string& path)
 std::string mapName(const std::string& path)
 {
 	std::string name = fs::path(path).filename().string();
-	std::string lower = name;
-	std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
 	for (const char* tail : {".gridmap.gz", ".gz", ".gridmap", ".yaml", ".yml"})
-		if (endsWith(lower, tail)) return name.substr(0, name.size() - std::string(tail).size());
+		if (endsWith(lower(name), tail)) return name.substr(0, name.size() - std::string(tail).size());
 	if (hasImageExtension(lowerExtension(path)))
 		return fs::path(name).stem().string();
 	return name;

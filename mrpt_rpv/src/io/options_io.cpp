@@ -1,6 +1,7 @@
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/options_io.h>
+#include "text_util.h"
 
 #include <filesystem>
 #include <fstream>
@@ -8,15 +9,10 @@
 
 namespace mrpt_rpv::io
 {
+using namespace detail;
+
 namespace
 {
-std::string trim(const std::string& s)
-{
-	const auto b = s.find_first_not_of(" \t\r\n");
-	if (b == std::string::npos) return "";
-	return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-
 // A value as written by CConfigFileBase::write(): "value  // comment".
 std::string valueOnly(std::string v)
 {

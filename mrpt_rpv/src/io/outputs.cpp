@@ -3,6 +3,7 @@
 #include <mrpt_rpv/io/options_io.h>
 #include <mrpt_rpv/io/outputs.h>
 #include <mrpt_rpv/io/segments_io.h>
+#include "text_util.h"
 
 #include <algorithm>
 #include <cctype>
@@ -10,19 +11,10 @@
 
 namespace mrpt_rpv::io
 {
+using namespace detail;
+
 namespace
 {
-std::string lower(std::string s)
-{
-	std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-	return s;
-}
-
-bool endsWithNoCase(const std::string& s, const std::string& tail)
-{
-	return s.size() >= tail.size() && lower(s.substr(s.size() - tail.size())) == lower(tail);
-}
-
 std::string supportedList()
 {
 	std::string s;

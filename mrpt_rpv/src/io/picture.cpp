@@ -3,6 +3,7 @@
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/outputs.h>
 #include <mrpt_rpv/io/segments_io.h>
+#include "text_util.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -15,6 +16,8 @@
 
 namespace mrpt_rpv::io
 {
+using namespace detail;
+
 namespace
 {
 const cv::Scalar kSegmentBgr(40, 40, 230);	// red
@@ -69,20 +72,6 @@ std::string num(double v)
 	std::ostringstream s;
 	s << std::setprecision(12) << roundNano(v);
 	return s.str();
-}
-
-std::string xmlEscape(const std::string& in)
-{
-	std::string out;
-	for (char c : in)
-	{
-		if (c == '&') out += "&amp;";
-		else if (c == '<') out += "&lt;";
-		else if (c == '>') out += "&gt;";
-		else if (c == '"') out += "&quot;";
-		else out += c;
-	}
-	return out;
 }
 
 /** Bounding box, output frame, of the grid and the segments. */

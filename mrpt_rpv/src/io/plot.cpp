@@ -3,6 +3,8 @@
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/outputs.h>
 
+#include "text_util.h"
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,6 +16,8 @@
 
 namespace mrpt_rpv::io
 {
+using namespace detail;
+
 namespace
 {
 /** A 1-2-5 step giving about `n` ticks over `span`. */
@@ -76,7 +80,7 @@ std::string titleOf(const ExportData& d)
 {
 	std::string t = "fitness over generations";
 	if (d.map) t += " - " + mapName(d.map->path);
-	return t;
+	return t;  // escaped by the SVG writer
 }
 
 std::string svgPolyline(const Layout& l, const std::vector<TracePoint>& trace, bool best)
@@ -97,7 +101,7 @@ void svgPlot(std::ostream& o, const Layout& l, const std::vector<TracePoint>& tr
 	o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\""
 	  << l.width << "\" height=\"" << l.height << "\" viewBox=\"0 0 " << l.width << ' ' << l.height
 	  << "\" font-family=\"sans-serif\" font-size=\"13\">\n <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-	o << " <text x=\"" << l.width / 2 << "\" y=\"26\" text-anchor=\"middle\" font-size=\"16\">" << title << "</text>\n";
+	o << " <text x=\"" << l.width / 2 << "\" y=\"26\" text-anchor=\"middle\" font-size=\"16\">" << xmlEscape(title) << "</text>\n";
 	o << " <g stroke=\"#dddddd\">\n";
 	for (double g : l.gticks) o << "  <line x1=\"" << l.px(g) << "\" y1=\"" << l.top << "\" x2=\"" << l.px(g) << "\" y2=\"" << l.height - l.bottom << "\"/>\n";
 	for (double f : l.fticks) o << "  <line x1=\"" << l.left << "\" y1=\"" << l.py(f) << "\" x2=\"" << l.width - l.right << "\" y2=\"" << l.py(f) << "\"/>\n";
@@ -164,7 +168,7 @@ void writeFitnessPlot(const std::string& path, const ExportData& data)
 	const auto& trace = data.result ? data.result->trace : none;
 	const Layout l = layoutFor(trace);
 	const std::string title = titleOf(data);
-	const bool svg = path.size() >= 4 && (path.substr(path.size() - 4) == ".svg" || path.substr(path.size() - 4) == ".SVG");
+	const bool svg = endsWithNoCase(path, ".svg");
 	if (svg)
 	{
 		writeTextAtomically(path, [&](std::ostream& o) { svgPlot(o, l, trace, title); });

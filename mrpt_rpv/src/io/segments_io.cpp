@@ -1,6 +1,7 @@
 #include <mrpt_rpv/io/atomic_file.h>
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/segments_io.h>
+#include "text_util.h"
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -12,6 +13,8 @@
 
 namespace mrpt_rpv::io
 {
+using namespace detail;
+
 using nlohmann::json;
 
 double roundNano(double v)
@@ -42,13 +45,6 @@ std::string oneLine(std::string s)
 	for (char& c : s)
 		if (c == '\n' || c == '\r') c = ' ';
 	return s;
-}
-
-std::string trim(const std::string& s)
-{
-	const auto b = s.find_first_not_of(" \t\r\n");
-	if (b == std::string::npos) return "";
-	return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
 std::vector<std::string> splitCommas(const std::string& line)
