@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt_rpv/options.h>
 
@@ -109,4 +110,20 @@ TEST(Options, ValidateNamesTheOffendingKey)
 	EXPECT_NE(bad([](Options& o) {
 		o.max_generations = 0; o.max_seconds = 0; o.stagnation_generations = 0;
 	}).find("stop rule"), std::string::npos);
+}
+
+TEST(Options, TheBundledDefaultIniIsCurrent)
+{
+	// share/config/rpv-default.ini documents the defaults: it must load, and
+	// hold exactly the defaults, every key.
+	Options o;
+	o.loadFromConfigFileName(std::string(RPV_SHARE_DIR) + "/config/rpv-default.ini", "RPV");
+	mrpt::config::CConfigFileMemory a, b;
+	o.saveToConfigFile(a, "RPV");
+	Options().saveToConfigFile(b, "RPV");
+	EXPECT_EQ(a.getContent(), b.getContent()) << "regenerate it with rpv-convert --dump-config";
+	std::vector<std::string> keys;
+	mrpt::config::CConfigFile f(std::string(RPV_SHARE_DIR) + "/config/rpv-default.ini");
+	f.getAllKeys("RPV", keys);
+	EXPECT_EQ(keys.size(), Options::keys().size());
 }

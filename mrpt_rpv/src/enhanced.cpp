@@ -335,6 +335,7 @@ Result vectorizeEnhanced(
 	std::vector<TileOutcome> outcomes(tiles.size());
 	std::atomic<size_t> next{0}, done{0};
 	std::atomic<int64_t> generations{0};
+	std::atomic<size_t> lines_done{0};	// lines of the finished tiles
 	std::atomic<bool> stop{false};
 	std::mutex mutex;  // guards `improvement`
 	double improvement = 0;	 // sum over finished tiles of (best - empty) fitness
@@ -354,6 +355,7 @@ Result vectorizeEnhanced(
 			for (const Line& l : outcomes[k].best.program.lines)
 				if (auto c = clipToCore(l, t.core)) tile_lines[k].push_back(*c);
 			generations += outcomes[k].generations;
+			lines_done += tile_lines[k].size();
 			{
 				std::lock_guard<std::mutex> lock(mutex);
 				improvement += outcomes[k].best.fitness - outcomes[k].initial_fitness;
@@ -381,6 +383,7 @@ Result vectorizeEnhanced(
 			std::lock_guard<std::mutex> lock(mutex);
 			p.best_fitness = empty_total + improvement;
 		}
+		p.best_lines = lines_done.load();
 		p.fraction_done = double(done.load()) / double(tiles.size());
 		if (o.max_seconds > 0) p.fraction_done = std::max(p.fraction_done, std::min(1.0, p.elapsed_s / o.max_seconds));
 		trace.record({p.generation, p.elapsed_s, p.best_fitness, p.best_fitness});
