@@ -118,7 +118,9 @@ TEST(MapLoader, MissingEmptyFolderAndGarbage)
 	rpv_io_test::writeFile(d / "g.gridmap", "just some text\n");
 	expectInputError([&] { loadMap(d / "g.gridmap"); }, {"g.gridmap", "not an MRPT gridmap"});
 	rpv_io_test::writeFile(d / "g.png", "just some text\n");
-	expectInputError([&] { loadMap(d / "g.png", {0.05}); }, {"g.png", "not an image"});
+	LoadOptions lo;
+	lo.resolution = 0.05;
+	expectInputError([&] { loadMap(d / "g.png", lo); }, {"g.png", "not an image"});
 	rpv_io_test::writeFile(d / "g.xyz", "\x01\x02\x03");
 	expectInputError([&] { loadMap(d / "g.xyz"); }, {"g.xyz", "unknown map format"});
 }
@@ -206,4 +208,23 @@ TEST(MapLoader, ColourSixteenBitBmpAndJpgImages)
 	const LoadedMap j = loadMap(d / "j.jpg", lo);
 	EXPECT_LT(j.grid.getCell(8, 8), 0.01f);
 	EXPECT_GT(j.grid.getCell(0, 0), 0.99f);
+}
+
+TEST(MapLoader, HalfCellOriginKeepsTheImageSize)
+{
+	// MRPT's setSize() rounds each limit on its own: at exactly half a cell
+	// the two may round apart and add a column. The loader must not.
+	TempDir d;
+	ASSERT_TRUE(cv::imwrite(d / "m.pgm", cv::Mat(7, 9, CV_8UC1, cv::Scalar(254))));
+	for (const auto& o : {mrpt::math::TPoint2D(0.025, -0.075), {-8.125, 3.175}, {1e3 + 0.025, -0.025}})
+	{
+		LoadOptions lo;
+		lo.resolution = 0.05;
+		lo.origin = o;
+		const LoadedMap m = loadMap(d / "m.pgm", lo);
+		EXPECT_EQ(m.grid.getSizeX(), 9u) << o.x;
+		EXPECT_EQ(m.grid.getSizeY(), 7u) << o.y;
+		EXPECT_NEAR(m.grid.getXMin(), o.x, 0.025 + 1e-4);
+		EXPECT_EQ(m.info.warnings.size(), 2u);
+	}
 }
