@@ -10,6 +10,7 @@ add_library(mrpt_rpv
   src/distance.cpp
   src/enhanced.cpp
   src/enhanced_ops.cpp
+  src/evolution.cpp
   src/geometry.cpp
   src/metrics.cpp
   src/operators.cpp

@@ -2,15 +2,13 @@
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt_rpv/distance.h>
 #include <mrpt_rpv/enhanced.h>
-#include <mrpt_rpv/operators.h>
-#include <mrpt_rpv/selection.h>
+#include <mrpt_rpv/evolution.h>
 #include <mrpt_rpv/vectorize.h>
 
 #include "trace.h"
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 
 namespace mrpt_rpv
 {
@@ -22,126 +20,6 @@ double secondsSince(Clock::time_point t0)
 {
 	return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-/** The population and the paper's operators on it, for one fitness. */
-class Evolution
-{
-   public:
-	Evolution(const PictureDistance& pd, const Options& o) : m_pd(pd), m_opt(o), m_rng(o.seed)
-	{
-		m_ctx.width = pd.width();
-		m_ctx.height = pd.height();
-		m_ctx.thickness = float(o.line_thickness);
-		m_ctx.hill_k = o.hill_k;
-		m_ctx.hill_range = o.hill_range;
-	}
-
-	/** F = D + line_penalty * len (section 3). */
-	double fitness(const Program& p)
-	{
-		m_evaluations++;
-		return m_pd.evaluate(p, m_scratch).total() + m_opt.line_penalty * double(p.size());
-	}
-
-	/** Step 1: population_size Programs of [init_min, init_max] random lines. */
-	void createInitialPopulation()
-	{
-		m_pop.clear();
-		for (int i = 0; i < m_opt.population_size; i++)
-		{
-			Rng rng = Rng::Stream(m_opt.seed, 0, uint64_t(i));
-			Individual ind;
-			const int n = rng.uniformInt(m_opt.init_min_lines, m_opt.init_max_lines);
-			for (int k = 0; k < n; k++) ind.program.lines.push_back(randomLine(m_ctx, rng));
-			ind.fitness = fitness(ind.program);
-			m_pop.push_back(std::move(ind));
-		}
-		saveBest();
-	}
-
-	/** Steps 3-7: selection, evolve, add, remove, save best. */
-	void generation(int64_t gen)
-	{
-		std::vector<double> f(m_pop.size());
-		for (size_t i = 0; i < f.size(); i++) f[i] = m_pop[i].fitness;
-		const std::vector<size_t> selection =
-			rouletteSelect(f, size_t(m_opt.selection_size), m_rng);
-		const Operator op = drawOperator(
-			{m_opt.p_add, m_opt.p_delete, m_opt.p_concat, m_opt.p_hill}, m_rng);
-		std::vector<Individual> children = evolve(selection, op, gen);
-		const size_t added = children.size();
-		for (auto& c : children) m_pop.push_back(std::move(c));
-		inverseRouletteRemove(m_pop, added, m_rng);
-		saveBest();
-	}
-
-	const Individual& best() const { return m_best; }
-	double meanFitness() const
-	{
-		double s = 0;
-		for (const auto& i : m_pop) s += i.fitness;
-		return m_pop.empty() ? 0 : s / double(m_pop.size());
-	}
-	int64_t evaluations() const { return m_evaluations; }
-
-   private:
-	/** Evolve(Selection): one operator for the whole selection; children get
-	 * their own random streams (seed, generation, child). */
-	std::vector<Individual> evolve(
-		const std::vector<size_t>& sel, Operator op, int64_t gen)
-	{
-		std::vector<Individual> out;
-		const size_t step = op == Operator::Concat ? 2 : 1;
-		for (size_t j = 0; j + step <= sel.size(); j += step)
-		{
-			const Individual& parent = m_pop[sel[j]];
-			Rng rng = Rng::Stream(m_opt.seed, uint64_t(gen), j);
-			Individual child;
-			switch (op)
-			{
-				case Operator::Add:
-					child.program = addRandomLine(parent.program, m_ctx, rng);
-					break;
-				case Operator::Delete:
-					if (parent.program.empty()) continue;
-					child.program = deleteRandomLine(parent.program, rng);
-					break;
-				case Operator::Concat:
-					child.program = concatenate(parent.program, m_pop[sel[j + 1]].program);
-					break;
-				case Operator::Hill:
-					if (parent.program.empty()) continue;
-					child.program = hillClimb(parent.program, m_ctx, rng,
-						[this](const Program& p) { return fitness(p); }, &child.fitness);
-					out.push_back(std::move(child));
-					continue;
-			}
-			child.fitness = fitness(child.program);
-			out.push_back(std::move(child));
-		}
-		return out;
-	}
-
-	void saveBest()
-	{
-		const Individual& b = m_pop[bestIndex(m_pop)];
-		if (!m_has_best || b.fitness < m_best.fitness)
-		{
-			m_best = b;
-			m_has_best = true;
-		}
-	}
-
-	const PictureDistance& m_pd;
-	const Options& m_opt;
-	Rng m_rng;
-	OperatorContext m_ctx;
-	DistanceScratch m_scratch;
-	Population m_pop;
-	Individual m_best;
-	bool m_has_best = false;
-	int64_t m_evaluations = 0;
-};
 
 double fractionDone(const Options& o, int64_t gen, double t)
 {
@@ -173,7 +51,7 @@ Result vectorize(
 		return r;
 	}
 	const PictureDistance pd(evidence, options.faint_offset, options.unknown_draw_weight);
-	Evolution evo(pd, options);
+	PaperEvolution evo(pd, options);
 	evo.createInitialPopulation();
 
 	TraceRecorder trace(size_t(options.trace_max_points));
