@@ -414,6 +414,13 @@ std::vector<Run> runAll(const MapCase& m, const Settings& s)
 	return runs;
 }
 
+/** FILE.svg -> FILE-MAP.svg */
+std::string perMapPlotPath(const std::string& plot, const std::string& map)
+{
+	const bool svg = plot.size() >= 4 && plot.compare(plot.size() - 4, 4, ".svg") == 0;
+	return (svg ? plot.substr(0, plot.size() - 4) : plot) + "-" + map + ".svg";
+}
+
 std::string settingsLine(const Settings& s)
 {
 	std::ostringstream o;
@@ -453,8 +460,8 @@ int run(int argc, char** argv)
 		const std::vector<Row> map_rows = scoreMap(m, runAll(m, s), s.out_dir);
 		rows.insert(rows.end(), map_rows.begin(), map_rows.end());
 		if (s.plot_per_map && !s.plot_file.empty() && !s.sweep_key.empty())
-			writePlot(rpv_synth::mapStem(s.plot_file.substr(0, s.plot_file.size() - 4)) + "-" + m.name + ".svg",
-					  map_rows, s, m.name);
+			writePlot(perMapPlotPath(s.plot_file, m.name),
+					  map_rows, s, m.name + ", mode " + toString(s.options.mode));
 	}
 	std::ostringstream md;
 	md << "_" << settingsLine(s) << "_\n\n### Per map\n\n";
@@ -465,7 +472,9 @@ int run(int argc, char** argv)
 	if (!s.table_file.empty()) rpv_synth::writeFileAtomically(s.table_file, md.str());
 	if (!s.tsv_file.empty()) writeTsv(s.tsv_file, rows);
 	if (!s.plot_file.empty() && !s.sweep_key.empty())
-		writePlot(s.plot_file, rows, s, "trade-off over " + std::to_string(s.maps.size()) + " maps (means)");
+		writePlot(s.plot_file, rows, s,
+				  "mode " + toString(s.options.mode) + ", " + fmt(s.options.max_seconds, 0) + " s per run: trade-off over " +
+					  std::to_string(s.maps.size()) + " maps (means)");
 	return 0;
 }
 }  // namespace

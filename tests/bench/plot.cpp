@@ -93,9 +93,12 @@ void drawAxes(std::ostringstream& o, const PlotPanel& panel, const Axes& a)
 	std::vector<double> xt;
 	if (a.log_x)
 	{
+		// 1-2-5 per decade; every integer multiple on a range under a decade
+		const bool narrow = a.x1 - a.x0 < 1.0;
 		for (int e = int(std::floor(a.x0)); e <= int(std::ceil(a.x1)); e++)
-			for (double m : {1.0, 2.0, 5.0})
+			for (double m = 1; m < 10; m++)
 			{
+				if (!narrow && m != 1 && m != 2 && m != 5) continue;
 				const double v = m * std::pow(10.0, e);
 				if (std::log10(v) >= a.x0 && std::log10(v) <= a.x1) xt.push_back(v);
 			}
