@@ -96,6 +96,9 @@ TEST(Coverage, IncrementalEditEqualsFullEvaluation)
 		for (int k = 0, n = int(rng.index(3)); k < n; k++) added.push_back(randomLine());
 		const auto child = prob.edit(parent, removed, added);
 		const auto full = prob.evaluate(child.program);
+		// The fitness-only path agrees to rounding.
+		ASSERT_NEAR(prob.editFitness(parent, removed, added), full.fitness, 1e-9 * (1 + full.fitness)) << "trial " << t;
+		ASSERT_EQ(child.support, full.support) << "trial " << t;
 		ASSERT_EQ(child.program, full.program);
 		ASSERT_EQ(child.dist, full.dist) << "trial " << t;
 		ASSERT_EQ(child.nearest, full.nearest) << "trial " << t;

@@ -30,8 +30,8 @@ mrpt::maps::COccupancyGridMap2D wallsMap(const std::vector<Line>& walls, int W =
 struct Fixture
 {
 	explicit Fixture(const mrpt::maps::COccupancyGridMap2D& g)
-		: map(g, opts), problem(map, map.cells(), CoverageParams::FromOptions(opts, g.getResolution())), index(problem.cells()),
-		  ctx{problem, index, FitParams::FromOptions(opts), OperatorContext{}, map.roi()}
+		: map(g, opts), problem(map, map.cells(), CoverageParams::FromOptions(opts, g.getResolution())),
+		  ctx{problem, FitParams::FromOptions(opts), OperatorContext{}, map.roi()}
 	{
 		ctx.paper.width = map.gridWidth();
 		ctx.paper.height = map.gridHeight();
@@ -40,7 +40,6 @@ struct Fixture
 	Options opts;
 	EvidenceMap map;
 	CoverageProblem problem;
-	CellIndex index;
 	EnhancedContext ctx;
 };
 

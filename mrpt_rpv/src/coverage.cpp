@@ -128,6 +128,42 @@ std::vector<EvidenceCell> EvidenceMap::cellsIn(const CellRect& r) const
 	return out;
 }
 
+// ------------------------------------------------------------------ CellIndex
+
+CellIndex::CellIndex(const std::vector<EvidenceCell>& cells)
+{
+	if (cells.empty()) return;
+	int x0 = int(cells[0].u), x1 = x0, y0 = int(cells[0].v), y1 = y0;
+	for (const auto& c : cells)
+	{
+		x0 = std::min(x0, int(c.u));
+		x1 = std::max(x1, int(c.u));
+		y0 = std::min(y0, int(c.v));
+		y1 = std::max(y1, int(c.v));
+	}
+	m_x0 = x0;
+	m_y0 = y0;
+	m_w = x1 - x0 + 1;
+	m_h = y1 - y0 + 1;
+	m_at.assign(size_t(m_w) * size_t(m_h), -1);
+	for (size_t i = 0; i < cells.size(); i++)
+		m_at[size_t(int(cells[i].u) - m_x0) + size_t(int(cells[i].v) - m_y0) * size_t(m_w)] = int32_t(i);
+}
+
+void CellIndex::query(double u0, double v0, double u1, double v1, std::vector<size_t>& out) const
+{
+	out.clear();
+	if (m_at.empty()) return;
+	const int xa = std::max(0, int(std::ceil(u0)) - m_x0), xb = std::min(m_w - 1, int(std::floor(u1)) - m_x0);
+	const int ya = std::max(0, int(std::ceil(v0)) - m_y0), yb = std::min(m_h - 1, int(std::floor(v1)) - m_y0);
+	for (int y = ya; y <= yb; y++)
+		for (int x = xa; x <= xb; x++)
+		{
+			const int32_t i = m_at[size_t(x) + size_t(y) * size_t(m_w)];
+			if (i >= 0) out.push_back(size_t(i));
+		}
+}
+
 // ------------------------------------------------------------ CoverageProblem
 
 double distanceToLine(double u, double v, const Line& l)
@@ -140,7 +176,7 @@ double distanceToLine(double u, double v, const Line& l)
 }
 
 CoverageProblem::CoverageProblem(const EvidenceMap& map, std::vector<EvidenceCell> cells, const CoverageParams& p)
-	: m_map(map), m_cells(std::move(cells)), m_p(p)
+	: m_map(map), m_cells(std::move(cells)), m_index(m_cells), m_p(p)
 {
 }
 
@@ -162,13 +198,12 @@ double CoverageProblem::lineCost(const Line& l) const
 void CoverageProblem::addLine(State& s, const Line& l, int32_t index) const
 {
 	const double r = m_p.cover_outer;
-	const double u0 = std::min(l.p1.u, l.p2.u) - r, u1 = std::max(l.p1.u, l.p2.u) + r;
-	const double v0 = std::min(l.p1.v, l.p2.v) - r, v1 = std::max(l.p1.v, l.p2.v) + r;
-	for (size_t c = 0; c < m_cells.size(); c++)
+	thread_local std::vector<size_t> near;
+	m_index.query(std::min(l.p1.u, l.p2.u) - r, std::min(l.p1.v, l.p2.v) - r, std::max(l.p1.u, l.p2.u) + r,
+				  std::max(l.p1.v, l.p2.v) + r, near);
+	for (size_t c : near)
 	{
-		const EvidenceCell& e = m_cells[c];
-		if (e.u < u0 || e.u > u1 || e.v < v0 || e.v > v1) continue;
-		const float d = float(distanceToLine(e.u, e.v, l));
+		const float d = float(distanceToLine(m_cells[c].u, m_cells[c].v, l));
 		if (d < s.dist[c])
 		{
 			s.dist[c] = d;
@@ -179,6 +214,9 @@ void CoverageProblem::addLine(State& s, const Line& l, int32_t index) const
 
 void CoverageProblem::finish(State& s) const
 {
+	s.support.assign(s.program.size(), {});
+	for (size_t c = 0; c < s.nearest.size(); c++)
+		if (s.nearest[c] >= 0) s.support[size_t(s.nearest[c])].push_back(uint32_t(c));
 	s.uncovered = 0;
 	for (size_t c = 0; c < m_cells.size(); c++) s.uncovered += m_cells[c].w * m_p.coverCost(s.dist[c]);
 	s.off_walls = 0;
@@ -222,6 +260,19 @@ CoverageProblem::State CoverageProblem::edit(
 		s.line_costs.push_back(parent.line_costs[i]);
 	}
 	const size_t kept = s.program.size();
+	// Bounding boxes of the kept lines, grown by the reach of a line.
+	struct Box
+	{
+		double u0, v0, u1, v1;
+	};
+	std::vector<Box> boxes(kept);
+	const double r = m_p.cover_outer;
+	for (size_t i = 0; i < kept; i++)
+	{
+		const Line& l = s.program.lines[i];
+		boxes[i] = {std::min(l.p1.u, l.p2.u) - r, std::min(l.p1.v, l.p2.v) - r, std::max(l.p1.u, l.p2.u) + r,
+					std::max(l.p1.v, l.p2.v) + r};
+	}
 	s.dist = parent.dist;
 	s.nearest.resize(m_cells.size());
 	const float cap = float(m_p.cover_outer);
@@ -240,6 +291,8 @@ CoverageProblem::State CoverageProblem::edit(
 		const EvidenceCell& e = m_cells[c];
 		for (size_t i = 0; i < kept; i++)
 		{
+			const Box& b = boxes[i];
+			if (e.u < b.u0 || e.u > b.u1 || e.v < b.v0 || e.v > b.v1) continue;
 			const float d = float(distanceToLine(e.u, e.v, s.program.lines[i]));
 			if (d < s.dist[c])
 			{
@@ -260,10 +313,91 @@ CoverageProblem::State CoverageProblem::edit(
 
 std::vector<size_t> CoverageProblem::support(const State& s, size_t line) const
 {
+	if (line < s.support.size()) return std::vector<size_t>(s.support[line].begin(), s.support[line].end());
 	std::vector<size_t> out;
 	for (size_t c = 0; c < s.nearest.size(); c++)
 		if (s.nearest[c] == int32_t(line)) out.push_back(c);
 	return out;
+}
+
+double CoverageProblem::editFitness(const State& parent, std::vector<size_t> removed, const std::vector<Line>& added) const
+{
+	std::sort(removed.begin(), removed.end());
+	removed.erase(std::unique(removed.begin(), removed.end()), removed.end());
+	const size_t n = parent.program.size();
+	const double r = m_p.cover_outer;
+	const float cap = float(r);
+	// Cells seen in this call: stamp per cell, so nothing is cleared.
+	thread_local std::vector<uint32_t> stamp;
+	thread_local uint32_t epoch = 0;
+	if (stamp.size() < m_cells.size()) stamp.assign(m_cells.size(), 0);
+	if (++epoch == 0)
+	{
+		std::fill(stamp.begin(), stamp.end(), 0);
+		epoch = 1;
+	}
+	double delta = 0, off = parent.off_walls;
+	auto nearestOf = [&](size_t c, float d) {
+		for (const Line& l : added) d = std::min(d, float(distanceToLine(m_cells[c].u, m_cells[c].v, l)));
+		return d;
+	};
+	// Cells explained by a removed line: nearest of the kept and added lines.
+	// Only kept lines that come within reach of the removed line's cells can
+	// be their new nearest: collect those first.
+	std::vector<size_t> candidates;
+	for (size_t ri : removed)
+	{
+		off -= parent.line_costs[ri];
+		const auto& sup = parent.support[ri];
+		if (sup.empty()) continue;
+		double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
+		for (uint32_t c : sup)
+		{
+			u0 = std::min(u0, double(m_cells[c].u));
+			u1 = std::max(u1, double(m_cells[c].u));
+			v0 = std::min(v0, double(m_cells[c].v));
+			v1 = std::max(v1, double(m_cells[c].v));
+		}
+		candidates.clear();
+		for (size_t i = 0, k = 0; i < n; i++)
+		{
+			if (k < removed.size() && removed[k] == i)
+			{
+				k++;
+				continue;
+			}
+			const Line& l = parent.program.lines[i];
+			if (std::min(l.p1.u, l.p2.u) - r > u1 || std::max(l.p1.u, l.p2.u) + r < u0 ||
+				std::min(l.p1.v, l.p2.v) - r > v1 || std::max(l.p1.v, l.p2.v) + r < v0)
+				continue;
+			candidates.push_back(i);
+		}
+		for (uint32_t c : sup)
+		{
+			stamp[c] = epoch;
+			float d = cap;
+			const EvidenceCell& e = m_cells[c];
+			for (size_t i : candidates) d = std::min(d, float(distanceToLine(e.u, e.v, parent.program.lines[i])));
+			d = nearestOf(c, d);
+			delta += e.w * (m_p.coverCost(d) - m_p.coverCost(parent.dist[c]));
+		}
+	}
+	// Cells near an added line, not handled above.
+	thread_local std::vector<size_t> near;
+	for (const Line& l : added)
+	{
+		off += lineCost(l);
+		m_index.query(std::min(l.p1.u, l.p2.u) - r, std::min(l.p1.v, l.p2.v) - r, std::max(l.p1.u, l.p2.u) + r,
+					  std::max(l.p1.v, l.p2.v) + r, near);
+		for (size_t c : near)
+		{
+			if (stamp[c] == epoch) continue;
+			stamp[c] = epoch;
+			const float d = nearestOf(c, parent.dist[c]);
+			if (d < parent.dist[c]) delta += m_cells[c].w * (m_p.coverCost(d) - m_p.coverCost(parent.dist[c]));
+		}
+	}
+	return parent.uncovered + delta + off + m_p.line_cost * double(n - removed.size() + added.size());
 }
 
 }  // namespace mrpt_rpv

@@ -345,12 +345,11 @@ Result vectorizeEnhanced(
 		{
 			const Tile& t = tiles[k];
 			const CoverageProblem problem(map, map.cellsIn(t.ext), cp);
-			const CellIndex index(problem.cells());
 			OperatorContext oc;
 			oc.width = map.gridWidth();
 			oc.height = map.gridHeight();
 			oc.hill_k = std::min(o.hill_k, 5);
-			const EnhancedContext ctx{problem, index, fp, oc, t.ext};
+			const EnhancedContext ctx{problem, fp, oc, t.ext};
 			outcomes[k] = evolveTile(ctx, o, Rng::mix(o.seed ^ Rng::mix(k + 1)), stop);
 			for (const Line& l : outcomes[k].best.program.lines)
 				if (auto c = clipToCore(l, t.core)) tile_lines[k].push_back(*c);

@@ -155,42 +155,6 @@ std::optional<Line> fitSegment(const std::vector<EvidenceCell>& cells, double tr
 	return l;
 }
 
-// ------------------------------------------------------------------ CellIndex
-
-CellIndex::CellIndex(const std::vector<EvidenceCell>& cells)
-{
-	if (cells.empty()) return;
-	int x0 = int(cells[0].u), x1 = x0, y0 = int(cells[0].v), y1 = y0;
-	for (const auto& c : cells)
-	{
-		x0 = std::min(x0, int(c.u));
-		x1 = std::max(x1, int(c.u));
-		y0 = std::min(y0, int(c.v));
-		y1 = std::max(y1, int(c.v));
-	}
-	m_x0 = x0;
-	m_y0 = y0;
-	m_w = x1 - x0 + 1;
-	m_h = y1 - y0 + 1;
-	m_at.assign(size_t(m_w) * size_t(m_h), -1);
-	for (size_t i = 0; i < cells.size(); i++)
-		m_at[size_t(int(cells[i].u) - m_x0) + size_t(int(cells[i].v) - m_y0) * size_t(m_w)] = int32_t(i);
-}
-
-void CellIndex::query(double u0, double v0, double u1, double v1, std::vector<size_t>& out) const
-{
-	out.clear();
-	if (m_at.empty()) return;
-	const int xa = std::max(0, int(std::ceil(u0)) - m_x0), xb = std::min(m_w - 1, int(std::floor(u1)) - m_x0);
-	const int ya = std::max(0, int(std::ceil(v0)) - m_y0), yb = std::min(m_h - 1, int(std::floor(v1)) - m_y0);
-	for (int y = ya; y <= yb; y++)
-		for (int x = xa; x <= xb; x++)
-		{
-			const int32_t i = m_at[size_t(x) + size_t(y) * size_t(m_w)];
-			if (i >= 0) out.push_back(size_t(i));
-		}
-}
-
 // ------------------------------------------------------------------ growLine
 
 namespace
@@ -209,7 +173,7 @@ std::vector<size_t> walkWall(const EnhancedContext& ctx, CellPoint o, Dir d, dou
 		for (double t = sign > 0 ? 0.0 : -1.0; std::abs(t) - std::abs(last) <= gap + 1.0; t += sign)
 		{
 			const double pu = o.u + t * d.u, pv = o.v + t * d.v;
-			ctx.index.query(pu - h, pv - h, pu + h, pv + h, found);
+			ctx.problem.index().query(pu - h, pv - h, pu + h, pv + h, found);
 			bool supported = false;
 			for (size_t c : found)
 			{
@@ -237,7 +201,7 @@ std::optional<Line> growLine(const EnhancedContext& ctx, size_t seed)
 	const EvidenceCell& s = cells[seed];
 	const double R = ctx.fit.seed_radius;
 	std::vector<size_t> nb;
-	ctx.index.query(s.u - R, s.v - R, s.u + R, s.v + R, nb);
+	ctx.problem.index().query(s.u - R, s.v - R, s.u + R, s.v + R, nb);
 	// The direction through the seed that explains most of its neighbourhood.
 	constexpr int K = 60;
 	double best_score = -1;
@@ -422,14 +386,23 @@ std::optional<State> opHill(const EnhancedContext& ctx, const State& s, Rng& rng
 	if (s.program.empty()) return std::nullopt;
 	OperatorContext oc = ctx.paper;
 	oc.hill_range = ctx.fit.band;
-	std::optional<State> best;
+	// k tries scored without building them; only the best becomes a child.
+	size_t best_i = 0;
+	Line best_l;
+	double best_f = 0;
 	for (int k = 0; k < std::max(1, oc.hill_k); k++)
 	{
 		const size_t i = rng.index(uint32_t(s.program.size()));
-		auto child = replace(ctx, s, {i}, {jitterLine(s.program.lines[i], oc, rng)});
-		if (!best || child->fitness < best->fitness) best = std::move(child);
+		const Line l = clampLine(jitterLine(s.program.lines[i], oc, rng), ctx.bounds);
+		const double f = ctx.problem.editFitness(s, {i}, {l});
+		if (k == 0 || f < best_f)
+		{
+			best_f = f;
+			best_i = i;
+			best_l = l;
+		}
 	}
-	return best;
+	return replace(ctx, s, {best_i}, {best_l});
 }
 
 std::optional<State> opAddRandom(const EnhancedContext& ctx, const State& s, Rng& rng)
@@ -457,7 +430,7 @@ State greedyCover(const EnhancedContext& ctx, Rng* rng)
 	{
 		if (s.dist[c] <= ctx.problem.params().cover_inner) continue;
 		const auto l = growLine(ctx, c);
-		if (!l) continue;
+		if (!l || ctx.problem.editFitness(s, {}, {*l}) >= s.fitness) continue;
 		State child = prune(ctx, ctx.problem.edit(s, {}, {*l}));
 		if (child.fitness < s.fitness) s = std::move(child);
 	}

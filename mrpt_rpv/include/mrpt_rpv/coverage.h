@@ -135,6 +135,20 @@ class EvidenceMap
 	}
 };
 
+/** Fast neighbourhood queries over a set of cells (a dense index over their
+ * bounding box). */
+class CellIndex
+{
+   public:
+	explicit CellIndex(const std::vector<EvidenceCell>& cells);
+	/** Indices of the cells whose centre lies in [u0,u1] x [v0,v1]. */
+	void query(double u0, double v0, double u1, double v1, std::vector<size_t>& out) const;
+
+   private:
+	int m_x0 = 0, m_y0 = 0, m_w = 0, m_h = 0;
+	std::vector<int32_t> m_at;	//!< cell index per grid position, -1 if none
+};
+
 /** Euclidean distance from (u, v) to the segment l (cells). */
 double distanceToLine(double u, double v, const Line& l);
 
@@ -146,6 +160,7 @@ class CoverageProblem
 	CoverageProblem(const EvidenceMap& map, std::vector<EvidenceCell> cells, const CoverageParams& p);
 
 	const std::vector<EvidenceCell>& cells() const { return m_cells; }
+	const CellIndex& index() const { return m_index; }
 	const CoverageParams& params() const { return m_p; }
 	const EvidenceMap& map() const { return m_map; }
 
@@ -161,6 +176,8 @@ class CoverageProblem
 		std::vector<float> dist;
 		std::vector<int32_t> nearest;
 		std::vector<double> line_costs;
+		/** Per line, the cells whose nearest line it is (what it explains). */
+		std::vector<std::vector<uint32_t>> support;
 		double uncovered = 0;  //!< sum w rho_c
 		double off_walls = 0;  //!< sum of line_costs
 		double fitness = 0;	 //!< uncovered + off_walls + lambda n
@@ -173,6 +190,12 @@ class CoverageProblem
 	 * (up to rounding in the sums), at the cost of the changed lines only. */
 	State edit(const State& parent, std::vector<size_t> removed, const std::vector<Line>& added) const;
 
+	/** The fitness edit(parent, removed, added) would give (equal up to
+	 * rounding in the sums, ~1e-12 relative), without building the child:
+	 * O(cells the removed lines explain + cells near the added lines). For
+	 * choosing among many candidate edits (hill-climbing tries, proposals). */
+	double editFitness(const State& parent, std::vector<size_t> removed, const std::vector<Line>& added) const;
+
 	/** Indices of the cells whose nearest line is `line` in `s`. */
 	std::vector<size_t> support(const State& s, size_t line) const;
 
@@ -181,6 +204,7 @@ class CoverageProblem
 	void finish(State& s) const;
 	const EvidenceMap& m_map;
 	std::vector<EvidenceCell> m_cells;
+	CellIndex m_index;
 	CoverageParams m_p;
 };
 

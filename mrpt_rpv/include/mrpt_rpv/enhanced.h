@@ -32,24 +32,10 @@ struct FitParams
  * junction). nullopt for fewer than 2 cells or no extent. */
 std::optional<Line> fitSegment(const std::vector<EvidenceCell>& cells, double trim = 0);
 
-/** Fast neighbourhood queries over the cells of a CoverageProblem. */
-class CellIndex
-{
-   public:
-	explicit CellIndex(const std::vector<EvidenceCell>& cells);
-	/** Indices of the cells whose centre lies in [u0,u1] x [v0,v1]. */
-	void query(double u0, double v0, double u1, double v1, std::vector<size_t>& out) const;
-
-   private:
-	int m_x0 = 0, m_y0 = 0, m_w = 0, m_h = 0;
-	std::vector<int32_t> m_at;	//!< cell index per grid position, -1 if none
-};
-
 /** Everything the enhanced operators need about their problem. */
 struct EnhancedContext
 {
 	const CoverageProblem& problem;
-	const CellIndex& index;
 	FitParams fit;
 	OperatorContext paper;	//!< for the paper's operators (grid bounds)
 	CellRect bounds;  //!< end points stay inside (cell centres hull)
