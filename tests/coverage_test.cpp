@@ -98,7 +98,8 @@ TEST(Coverage, IncrementalEditEqualsFullEvaluation)
 		const auto full = prob.evaluate(child.program);
 		// The fitness-only path agrees to rounding.
 		ASSERT_NEAR(prob.editFitness(parent, removed, added), full.fitness, 1e-9 * (1 + full.fitness)) << "trial " << t;
-		ASSERT_EQ(child.support, full.support) << "trial " << t;
+		ASSERT_EQ(child.support_start, full.support_start) << "trial " << t;
+		ASSERT_EQ(child.support_cells, full.support_cells) << "trial " << t;
 		ASSERT_EQ(child.program, full.program);
 		ASSERT_EQ(child.dist, full.dist) << "trial " << t;
 		ASSERT_EQ(child.nearest, full.nearest) << "trial " << t;

@@ -153,15 +153,7 @@ CellIndex::CellIndex(const std::vector<EvidenceCell>& cells)
 void CellIndex::query(double u0, double v0, double u1, double v1, std::vector<size_t>& out) const
 {
 	out.clear();
-	if (m_at.empty()) return;
-	const int xa = std::max(0, int(std::ceil(u0)) - m_x0), xb = std::min(m_w - 1, int(std::floor(u1)) - m_x0);
-	const int ya = std::max(0, int(std::ceil(v0)) - m_y0), yb = std::min(m_h - 1, int(std::floor(v1)) - m_y0);
-	for (int y = ya; y <= yb; y++)
-		for (int x = xa; x <= xb; x++)
-		{
-			const int32_t i = m_at[size_t(x) + size_t(y) * size_t(m_w)];
-			if (i >= 0) out.push_back(size_t(i));
-		}
+	forEach(u0, v0, u1, v1, [&](size_t i) { out.push_back(i); });
 }
 
 // ------------------------------------------------------------ CoverageProblem
@@ -172,7 +164,8 @@ double distanceToLine(double u, double v, const Line& l)
 	const double len2 = dx * dx + dy * dy;
 	double t = len2 > 0 ? ((u - l.p1.u) * dx + (v - l.p1.v) * dy) / len2 : 0.0;
 	t = std::clamp(t, 0.0, 1.0);
-	return std::hypot(l.p1.u + t * dx - u, l.p1.v + t * dy - v);
+	const double ex = l.p1.u + t * dx - u, ey = l.p1.v + t * dy - v;
+	return std::sqrt(ex * ex + ey * ey);
 }
 
 CoverageProblem::CoverageProblem(const EvidenceMap& map, std::vector<EvidenceCell> cells, const CoverageParams& p)
@@ -198,25 +191,28 @@ double CoverageProblem::lineCost(const Line& l) const
 void CoverageProblem::addLine(State& s, const Line& l, int32_t index) const
 {
 	const double r = m_p.cover_outer;
-	thread_local std::vector<size_t> near;
-	m_index.query(std::min(l.p1.u, l.p2.u) - r, std::min(l.p1.v, l.p2.v) - r, std::max(l.p1.u, l.p2.u) + r,
-				  std::max(l.p1.v, l.p2.v) + r, near);
-	for (size_t c : near)
-	{
-		const float d = float(distanceToLine(m_cells[c].u, m_cells[c].v, l));
-		if (d < s.dist[c])
-		{
-			s.dist[c] = d;
-			s.nearest[c] = index;
-		}
-	}
+	m_index.forEach(std::min(l.p1.u, l.p2.u) - r, std::min(l.p1.v, l.p2.v) - r, std::max(l.p1.u, l.p2.u) + r,
+					std::max(l.p1.v, l.p2.v) + r, [&](size_t c) {
+						const float d = float(distanceToLine(m_cells[c].u, m_cells[c].v, l));
+						if (d < s.dist[c])
+						{
+							s.dist[c] = d;
+							s.nearest[c] = index;
+						}
+					});
 }
 
 void CoverageProblem::finish(State& s) const
 {
-	s.support.assign(s.program.size(), {});
+	// Counting sort of the cells by their nearest line.
+	s.support_start.assign(s.program.size() + 1, 0);
+	for (int32_t n : s.nearest)
+		if (n >= 0) s.support_start[size_t(n) + 1]++;
+	for (size_t i = 1; i < s.support_start.size(); i++) s.support_start[i] += s.support_start[i - 1];
+	s.support_cells.resize(s.support_start.back());
+	std::vector<uint32_t> fill(s.support_start.begin(), s.support_start.end() - 1);
 	for (size_t c = 0; c < s.nearest.size(); c++)
-		if (s.nearest[c] >= 0) s.support[size_t(s.nearest[c])].push_back(uint32_t(c));
+		if (s.nearest[c] >= 0) s.support_cells[fill[size_t(s.nearest[c])]++] = uint32_t(c);
 	s.uncovered = 0;
 	for (size_t c = 0; c < m_cells.size(); c++) s.uncovered += m_cells[c].w * m_p.coverCost(s.dist[c]);
 	s.off_walls = 0;
@@ -313,7 +309,9 @@ CoverageProblem::State CoverageProblem::edit(
 
 std::vector<size_t> CoverageProblem::support(const State& s, size_t line) const
 {
-	if (line < s.support.size()) return std::vector<size_t>(s.support[line].begin(), s.support[line].end());
+	if (line + 1 < s.support_start.size())
+		return std::vector<size_t>(
+			s.support_cells.begin() + s.support_start[line], s.support_cells.begin() + s.support_start[line + 1]);
 	std::vector<size_t> out;
 	for (size_t c = 0; c < s.nearest.size(); c++)
 		if (s.nearest[c] == int32_t(line)) out.push_back(c);
@@ -348,11 +346,13 @@ double CoverageProblem::editFitness(const State& parent, std::vector<size_t> rem
 	for (size_t ri : removed)
 	{
 		off -= parent.line_costs[ri];
-		const auto& sup = parent.support[ri];
-		if (sup.empty()) continue;
+		const uint32_t* sup_begin = parent.support_cells.data() + parent.support_start[ri];
+		const uint32_t* sup_end = parent.support_cells.data() + parent.support_start[ri + 1];
+		if (sup_begin == sup_end) continue;
 		double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
-		for (uint32_t c : sup)
+		for (const uint32_t* it = sup_begin; it != sup_end; ++it)
 		{
+			const uint32_t c = *it;
 			u0 = std::min(u0, double(m_cells[c].u));
 			u1 = std::max(u1, double(m_cells[c].u));
 			v0 = std::min(v0, double(m_cells[c].v));
@@ -372,8 +372,9 @@ double CoverageProblem::editFitness(const State& parent, std::vector<size_t> rem
 				continue;
 			candidates.push_back(i);
 		}
-		for (uint32_t c : sup)
+		for (const uint32_t* it = sup_begin; it != sup_end; ++it)
 		{
+			const uint32_t c = *it;
 			stamp[c] = epoch;
 			float d = cap;
 			const EvidenceCell& e = m_cells[c];

@@ -105,7 +105,8 @@ TileOutcome evolveTile(const EnhancedContext& ctx, const Options& o, uint64_t se
 		std::vector<State> children;
 		for (size_t j = 0; j < sel.size(); j++)
 		{
-			Rng crng = Rng::Stream(seed, uint64_t(gen), j);
+			// One thread evolves a tile: its children draw from its generator.
+			Rng& crng = rng;
 			if (op == EOp::Concat)
 			{
 				if (j + 1 >= sel.size()) break;

@@ -5,6 +5,7 @@
 #include <mrpt_rpv/options.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -164,8 +165,16 @@ namespace
 std::vector<size_t> walkWall(const EnhancedContext& ctx, CellPoint o, Dir d, double band, double gap)
 {
 	const auto& cells = ctx.problem.cells();
-	std::vector<size_t> inliers, found;
-	std::vector<uint8_t> seen(cells.size(), 0);
+	std::vector<size_t> inliers;
+	// Cells already taken in this walk: a stamp per cell, never cleared.
+	thread_local std::vector<uint32_t> seen;
+	thread_local uint32_t epoch = 0;
+	if (seen.size() < cells.size()) seen.assign(cells.size(), 0);
+	if (++epoch == 0)
+	{
+		std::fill(seen.begin(), seen.end(), 0);
+		epoch = 1;
+	}
 	const double h = band + 0.5;
 	for (int sign = -1; sign <= 1; sign += 2)
 	{
@@ -173,20 +182,18 @@ std::vector<size_t> walkWall(const EnhancedContext& ctx, CellPoint o, Dir d, dou
 		for (double t = sign > 0 ? 0.0 : -1.0; std::abs(t) - std::abs(last) <= gap + 1.0; t += sign)
 		{
 			const double pu = o.u + t * d.u, pv = o.v + t * d.v;
-			ctx.problem.index().query(pu - h, pv - h, pu + h, pv + h, found);
 			bool supported = false;
-			for (size_t c : found)
-			{
+			ctx.problem.index().forEach(pu - h, pv - h, pu + h, pv + h, [&](size_t c) {
 				const double du = cells[c].u - o.u, dv = cells[c].v - o.v;
 				const double along = du * d.u + dv * d.v, lateral = std::abs(-du * d.v + dv * d.u);
-				if (lateral > band || std::abs(along - t) > 0.5) continue;
+				if (lateral > band || std::abs(along - t) > 0.5) return;
 				supported = true;
-				if (!seen[c])
+				if (seen[c] != epoch)
 				{
-					seen[c] = 1;
+					seen[c] = epoch;
 					inliers.push_back(c);
 				}
-			}
+			});
 			if (supported) last = t;
 			if (std::abs(t) > 1e5) break;
 		}
@@ -204,12 +211,16 @@ std::optional<Line> growLine(const EnhancedContext& ctx, size_t seed)
 	ctx.problem.index().query(s.u - R, s.v - R, s.u + R, s.v + R, nb);
 	// The direction through the seed that explains most of its neighbourhood.
 	constexpr int K = 60;
+	static const std::array<Dir, K> dirs = [] {
+		std::array<Dir, K> a{};
+		for (int k = 0; k < K; k++) a[size_t(k)] = {std::cos(M_PI * k / K), std::sin(M_PI * k / K)};
+		return a;
+	}();
 	double best_score = -1;
 	Dir best{1, 0};
 	for (int k = 0; k < K; k++)
 	{
-		const double th = M_PI * k / K;
-		const Dir d{std::cos(th), std::sin(th)};
+		const Dir d = dirs[size_t(k)];
 		double score = 0;
 		for (size_t c : nb)
 		{

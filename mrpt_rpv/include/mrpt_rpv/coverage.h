@@ -27,6 +27,8 @@
 
 #include <mrpt_rpv/types.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -143,6 +145,20 @@ class CellIndex
 	explicit CellIndex(const std::vector<EvidenceCell>& cells);
 	/** Indices of the cells whose centre lies in [u0,u1] x [v0,v1]. */
 	void query(double u0, double v0, double u1, double v1, std::vector<size_t>& out) const;
+	/** f(index) for each of them, row by row. */
+	template <typename F>
+	void forEach(double u0, double v0, double u1, double v1, F&& f) const
+	{
+		if (m_at.empty()) return;
+		const int xa = std::max(0, int(std::ceil(u0)) - m_x0), xb = std::min(m_w - 1, int(std::floor(u1)) - m_x0);
+		const int ya = std::max(0, int(std::ceil(v0)) - m_y0), yb = std::min(m_h - 1, int(std::floor(v1)) - m_y0);
+		for (int y = ya; y <= yb; y++)
+		{
+			const int32_t* row = m_at.data() + size_t(y) * size_t(m_w);
+			for (int x = xa; x <= xb; x++)
+				if (row[x] >= 0) f(size_t(row[x]));
+		}
+	}
 
    private:
 	int m_x0 = 0, m_y0 = 0, m_w = 0, m_h = 0;
@@ -176,8 +192,10 @@ class CoverageProblem
 		std::vector<float> dist;
 		std::vector<int32_t> nearest;
 		std::vector<double> line_costs;
-		/** Per line, the cells whose nearest line it is (what it explains). */
-		std::vector<std::vector<uint32_t>> support;
+		/** Per line i, the cells whose nearest line it is (what it explains):
+		 * support_cells[support_start[i] .. support_start[i+1]). */
+		std::vector<uint32_t> support_start;
+		std::vector<uint32_t> support_cells;
 		double uncovered = 0;  //!< sum w rho_c
 		double off_walls = 0;  //!< sum of line_costs
 		double fitness = 0;	 //!< uncovered + off_walls + lambda n
