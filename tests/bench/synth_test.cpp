@@ -16,6 +16,12 @@ using mrpt::maps::COccupancyGridMap2D;
 using mrpt::math::TPoint2D;
 using mrpt::math::TSegment2D;
 
+namespace rpv_synth
+{
+// gtest names the parameter by this instead of its bytes
+void PrintTo(PlanKind k, std::ostream* os) { *os << toString(k); }
+}  // namespace rpv_synth
+
 namespace
 {
 /** Fraction of the length of `segs` (sampled every half cell) within
