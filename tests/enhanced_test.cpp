@@ -218,8 +218,13 @@ TEST(Enhanced, CancelAndTimeLimitReturnPromptly)
 	EXPECT_EQ(c.stop_reason, StopReason::Cancelled);
 	EXPECT_EQ(calls, 1);
 	const Result full = vectorize(g, o, [&](const Progress&) { return true; });
-	EXPECT_EQ(full.stop_reason, StopReason::MaxGenerations);
-	EXPECT_FALSE(full.trace.empty());
+	EXPECT_EQ(full.stop_reason, StopReason::Converged);
+	ASSERT_GE(full.trace.size(), 2u);
+	for (size_t i = 1; i < full.trace.size(); i++)
+	{
+		EXPECT_GT(full.trace[i].generation, full.trace[i - 1].generation);
+		EXPECT_LE(full.trace[i].best_fitness, full.trace[i - 1].best_fitness + 1e-9);
+	}
 	EXPECT_EQ(full.trace.back().generation, full.generations);
 }
 

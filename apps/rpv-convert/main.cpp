@@ -115,11 +115,12 @@ int parseCli(int argc, char** argv, Cli& cli)
 	S formats("", "formats", "Extensions written by --out-dir (default: csv,geojson,svg,json).", false, "csv,geojson,svg,json", "LIST", cmd);
 	S plot("", "plot", "Plot best and mean fitness over generations (.svg or .png).", false, "", "FILE", cmd);
 	S config("", "config", "INI file with the options in section [RPV] (see --dump-config).", false, "", "FILE.ini", cmd);
-	S mode("", "mode", "Override option mode: paper | weighted.", false, "", "MODE", cmd);
+	S mode("", "mode", "Override option mode: enhanced (default) | paper | weighted.", false, "", "MODE", cmd);
 	S seed("", "seed", "Override option seed (same seed = same result).", false, "", "N", cmd);
 	S max_s("", "max-seconds", "Override option max_seconds (0: no time limit).", false, "", "S", cmd);
 	S max_g("", "max-generations", "Override option max_generations (0: no limit).", false, "", "N", cmd);
-	S penalty("", "line-penalty", "Override option line_penalty (fitness cost per line).", false, "", "X", cmd);
+	S penalty("", "line-penalty", "Override option line_penalty (paper/weighted modes: fitness cost per line).", false, "", "X", cmd);
+	S cost("", "line-cost", "Override option line_cost (enhanced mode: metres of wall a line must explain; larger = fewer segments).", false, "", "M", cmd);
 	TCLAP::SwitchArg dump("", "dump-config", "Print the effective options as a complete INI file and exit.", cmd, false);
 	TCLAP::ValueArg<double> res("", "resolution", "Plain images: metres per pixel.", false, 0, "M", cmd);
 	S origin("", "origin", "Plain images: metres of the lower-left corner, as in a ROS YAML (default 0,0).", false, "0,0", "X,Y", cmd);
@@ -134,7 +135,7 @@ int parseCli(int argc, char** argv, Cli& cli)
 		config.getValue(), origin.getValue(), image_mode.getValue(), scale.getValue(), frame.getValue(), {},
 		res.getValue(), negate.getValue(), dump.getValue(), quiet.getValue()};
 	for (auto [arg, key] : {std::pair{&mode, "mode"}, {&seed, "seed"}, {&max_s, "max_seconds"},
-			 {&max_g, "max_generations"}, {&penalty, "line_penalty"}})
+			 {&max_g, "max_generations"}, {&penalty, "line_penalty"}, {&cost, "line_cost"}})
 		if (arg->isSet()) cli.overrides.push_back({"--" + arg->getName(), key, arg->getValue()});
 	return -1;
 }

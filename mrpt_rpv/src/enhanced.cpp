@@ -372,6 +372,7 @@ Result vectorizeEnhanced(
 	// caller's thread), enforces max_seconds, and forwards a cancel.
 	bool cancelled = false;
 	TraceRecorder trace(size_t(o.trace_max_points));
+	int64_t last_traced = -1;
 	for (bool finished = false; !finished;)
 	{
 		finished = done.load() == tiles.size();
@@ -386,7 +387,12 @@ Result vectorizeEnhanced(
 		p.best_lines = lines_done.load();
 		p.fraction_done = double(done.load()) / double(tiles.size());
 		if (o.max_seconds > 0) p.fraction_done = std::max(p.fraction_done, std::min(1.0, p.elapsed_s / o.max_seconds));
-		trace.record({p.generation, p.elapsed_s, p.best_fitness, p.best_fitness});
+		if (p.generation != last_traced)
+		{
+			// No population mean across tiles: the trace's mean is the best.
+			trace.record({p.generation, p.elapsed_s, p.best_fitness, p.best_fitness});
+			last_traced = p.generation;
+		}
 		if (progress && !cancelled && !progress(p)) cancelled = stop = true;
 		if (o.max_seconds > 0 && p.elapsed_s >= o.max_seconds) stop = true;
 	}
@@ -405,7 +411,7 @@ Result vectorizeEnhanced(
 	const CoverageProblem global(map, map.cells(), cp);
 	r.best_fitness = global.evaluate(r.program).fitness;
 	r.elapsed_s = secondsSince(t0);
-	r.stop_reason = cancelled ? StopReason::Cancelled : (stop ? StopReason::MaxSeconds : StopReason::MaxGenerations);
+	r.stop_reason = cancelled ? StopReason::Cancelled : (stop ? StopReason::MaxSeconds : StopReason::Converged);
 	r.trace = trace.finish();
 	return r;
 }

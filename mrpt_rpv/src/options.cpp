@@ -188,6 +188,20 @@ const std::vector<std::string>& Options::keys()
 	return k;
 }
 
+std::vector<std::pair<std::string, std::string>> Options::values() const
+{
+	std::vector<std::pair<std::string, std::string>> out;
+	for (const auto& d : keyDefs()) out.emplace_back(d.name, d.get(*this));
+	return out;
+}
+
+std::string Options::describe(const std::string& key)
+{
+	for (const auto& d : keyDefs())
+		if (d.name == key) return d.doc;
+	return "";
+}
+
 void Options::loadFromConfigFile(
 	const mrpt::config::CConfigFileBase& source, const std::string& section)
 {

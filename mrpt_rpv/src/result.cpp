@@ -14,6 +14,7 @@ std::string toString(StopReason r)
 		case StopReason::Stagnation: return "stagnation";
 		case StopReason::Cancelled: return "cancelled";
 		case StopReason::NothingToDo: return "nothing_to_do";
+		case StopReason::Converged: return "converged";
 	}
 	return "?";
 }

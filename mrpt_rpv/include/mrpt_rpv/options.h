@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mrpt_rpv
@@ -178,6 +179,10 @@ struct Options : public mrpt::config::CLoadableOptions
 
 	/** The INI keys, in the order saveToConfigFile() writes them. */
 	static const std::vector<std::string>& keys();
+	/** (key, value as written to INI files) for every key, in keys() order. */
+	std::vector<std::pair<std::string, std::string>> values() const;
+	/** The documentation line of a key (as in the INI comment), "" if unknown. */
+	static std::string describe(const std::string& key);
 };
 
 }  // namespace mrpt_rpv

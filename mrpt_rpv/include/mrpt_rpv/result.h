@@ -20,6 +20,7 @@ enum class StopReason
 	Stagnation,	 //!< no improvement for Options::stagnation_generations
 	Cancelled,	//!< the progress callback returned false
 	NothingToDo,  //!< the map holds no evidence at all (e.g. all unknown)
+	Converged,	//!< enhanced mode: every tile used its generations or stagnated
 };
 std::string toString(StopReason r);
 

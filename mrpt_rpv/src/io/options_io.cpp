@@ -11,32 +11,8 @@ namespace mrpt_rpv::io
 {
 using namespace detail;
 
-namespace
-{
-// A value as written by CConfigFileBase::write(): "value  // comment".
-std::string valueOnly(std::string v)
-{
-	const auto c = v.find("//");
-	if (c != std::string::npos) v.erase(c);
-	return trim(v);
-}
-}  // namespace
 
-std::vector<std::pair<std::string, std::string>> optionValues(const Options& o)
-{
-	mrpt::config::CConfigFileMemory ini;
-	o.saveToConfigFile(ini, kOptionsSection);
-	std::vector<std::string> raw_keys;
-	ini.getAllKeys(kOptionsSection, raw_keys);
-	std::vector<std::pair<std::string, std::string>> byKey;
-	for (const auto& raw : raw_keys)
-		byKey.emplace_back(trim(raw), valueOnly(ini.read_string(kOptionsSection, raw, "")));
-	std::vector<std::pair<std::string, std::string>> out;
-	for (const auto& k : Options::keys())
-		for (const auto& kv : byKey)
-			if (kv.first == k) out.push_back(kv);
-	return out;
-}
+std::vector<std::pair<std::string, std::string>> optionValues(const Options& o) { return o.values(); }
 
 std::string optionsSummary(const Options& o)
 {
