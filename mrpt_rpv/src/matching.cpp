@@ -140,22 +140,30 @@ void finalize(
 		res.covariance *= kUnconstrainedVariance;
 		return;
 	}
-	double ss = 0, rr = 0;
+	double ss = 0;
 	Mat3 H = Mat3::Zero();
+	TPoint2D m{0, 0};  // centroid of the rotated points
 	for (const auto& c : corr)
 	{
 		ss += c.r * c.r;
-		rr += c.rotated.sqrNorm();
+		m = m + c.rotated;
 		H.noalias() += c.J * c.J.transpose();
 	}
 	const double n = double(corr.size());
+	m = m * (1.0 / n);
 	res.rms = std::sqrt(ss / n);
 	const double sigma2 = std::max(o.sigma * o.sigma, ss / std::max(1.0, n - 3));
 
-	// Normalized information (see Degeneracy): rotation as arc length at L.
+	// Normalized information (see Degeneracy): the rotation about the
+	// points' centroid m (delta_origin = A delta_centroid, H_c = A^T H A), as
+	// arc length at the RMS distance L from it.
+	Mat3 A = Mat3::Identity();
+	A(0, 2) = m.y, A(1, 2) = -m.x;
+	double rr = 0;
+	for (const auto& c : corr) rr += (c.rotated - m).sqrNorm();
 	const double L = std::max(std::sqrt(rr / n), 1e-3);
 	const Vec3 S(1, 1, 1 / L);
-	const Mat3 Hs = S.asDiagonal() * H * S.asDiagonal();
+	const Mat3 Hs = S.asDiagonal() * A.transpose() * H * A * S.asDiagonal();
 	Eigen::SelfAdjointEigenSolver<Mat3> es(Hs);
 	auto& d = res.degeneracy;
 	d.length_scale = L;
@@ -172,7 +180,7 @@ void finalize(
 		inv(i) = lam > 1e-9 * n ? sigma2 / lam : kUnconstrainedVariance;
 	}
 	const Mat3 cov_s = es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
-	const Mat3 cov = S.asDiagonal() * cov_s * S.asDiagonal();
+	const Mat3 cov = A * S.asDiagonal() * cov_s * S.asDiagonal() * A.transpose();
 	const Mat3 info = H / sigma2;
 	for (int r = 0; r < 3; r++)
 		for (int c = 0; c < 3; c++)

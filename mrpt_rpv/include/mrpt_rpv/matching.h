@@ -195,19 +195,21 @@ class SegmentIndex
 };
 
 /** How well the pose is determined, from the information matrix H of the
- * final correspondences. H is normalized so that its entries compare: the
- * rotation is expressed as the arc length at the RMS distance L of the points
- * from the scan origin (H' = S H S, S = diag(1, 1, 1/L)) and H' is divided by
- * the sum of the weights. Its eigenvalues then lie in [0, 2] (each unit wall
- * normal adds 1 to the translation block): 0 means a direction that no
- * correspondence constrains, e.g. along a corridor. */
+ * final inliers. H is normalized so that its entries compare and do not
+ * depend on where the scan's origin is: the rotation is taken about the
+ * centroid of the points and expressed as the arc length at the RMS distance
+ * L of the points from it, and H' is divided by the number of inliers. Its
+ * eigenvalues then lie in [0, 2] (each unit wall normal adds 1 to the
+ * translation block): 0 means a direction that no correspondence
+ * constrains, e.g. along a corridor. */
 struct Degeneracy
 {
 	/** Eigenvalues of H', ascending. */
 	std::array<double, 3> eigenvalues{{0, 0, 0}};
-	/** The eigenvector of the smallest eigenvalue, (x, y, L*phi), unit. */
+	/** The eigenvector of the smallest eigenvalue, (x, y, L*phi) with phi
+	 * about the centroid, unit. */
 	std::array<double, 3> weakest_direction{{0, 0, 0}};
-	/** The characteristic length L, metres. */
+	/** The RMS distance L of the inliers from their centroid, metres. */
 	double length_scale = 1;
 	/** eigenvalues[0] < MatchOptions::degeneracy_threshold. */
 	bool degenerate = false;
