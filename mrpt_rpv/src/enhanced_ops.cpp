@@ -14,7 +14,7 @@ namespace mrpt_rpv
 FitParams FitParams::FromOptions(const Options& o)
 {
 	FitParams f;
-	f.band = o.cover_inner + 0.5;
+	f.band = std::min(o.cover_inner + 0.5, 1.5);
 	f.gap = o.gap_cells;
 	f.merge_angle_rad = o.merge_angle_deg * M_PI / 180.0;
 	f.snap = o.snap_cells;

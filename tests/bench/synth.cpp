@@ -492,8 +492,10 @@ std::vector<Track> planTracks(const FloorPlan& plan)
 	{
 		if (s.type == Solid::Type::Wall)
 			out.push_back({s.a, s.b, s.width / 2, {}});
-		else if (s.type == Solid::Type::Block)
+		else if (s.type == Solid::Type::Block || s.type == Solid::Type::Clutter)
 		{
+			// Solid boxes, clutter included: their four faces (faces shorter
+			// than the minimum ground-truth piece are dropped later).
 			const TPoint2D d = s.b - s.a;
 			const double L = d.norm();
 			const TPoint2D n = TPoint2D(-d.y, d.x) * (s.width / 2 / L);

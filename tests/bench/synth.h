@@ -59,7 +59,7 @@ struct Solid
 		Wall,  //!< ground truth: the centre line a-b
 		Block,	//!< ground truth: the four faces of the rectangle
 		Round,	//!< a disc (centre a, radius); not ground truth
-		Clutter	 //!< a small rectangle; not ground truth
+		Clutter	 //!< a small rectangle; ground truth: its faces, as a Block's
 	};
 	Type type = Type::Wall;
 	/** Wall/Block/Clutter: the centre line of the rectangle (metres). Round:
