@@ -363,7 +363,9 @@ Result vectorizeEnhanced(
 			done.fetch_add(1);
 		}
 	};
-	for (const Tile& t : tiles) empty_total += CoverageProblem(map, map.cellsIn(t.ext), cp).evaluate(Program{}).fitness;
+	// The empty Program leaves every wall cell of every tile unexplained.
+	for (const Tile& t : tiles)
+		for (const EvidenceCell& c : map.cellsIn(t.ext)) empty_total += c.w;
 	const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
 	const unsigned n_threads = std::min<unsigned>(o.threads > 0 ? unsigned(o.threads) : hw, unsigned(tiles.size()));
 	std::vector<std::thread> pool;
@@ -372,7 +374,8 @@ Result vectorizeEnhanced(
 	// caller's thread), enforces max_seconds, and forwards a cancel.
 	bool cancelled = false;
 	TraceRecorder trace(size_t(o.trace_max_points));
-	int64_t last_traced = -1;
+	trace.record({0, secondsSince(t0), empty_total, empty_total});	// the empty Program
+	int64_t last_traced = 0;
 	for (bool finished = false; !finished;)
 	{
 		finished = done.load() == tiles.size();
