@@ -35,20 +35,21 @@ enum class EOp
 	Merge,
 	Split,
 	Snap,
-	Polish
+	Polish,
+	Rectify
 };
 
 EOp drawEOp(const Options& o, Rng& rng)
 {
 	const double p[] = {o.mix_add, o.mix_delete, o.mix_concat, o.mix_hill, o.mix_propose,
-						o.mix_merge, o.mix_split, o.mix_snap, o.mix_polish};
+						o.mix_merge, o.mix_split, o.mix_snap, o.mix_polish, o.mix_rectify};
 	double r = rng.uniform01();
-	for (int k = 0; k < 8; k++)
+	for (int k = 0; k < 9; k++)
 	{
 		r -= p[k];
 		if (r < 0) return EOp(k);
 	}
-	return EOp::Polish;
+	return EOp::Rectify;
 }
 
 std::optional<State> applyOp(EOp op, const EnhancedContext& ctx, const State& s, Rng& rng)
@@ -63,6 +64,7 @@ std::optional<State> applyOp(EOp op, const EnhancedContext& ctx, const State& s,
 		case EOp::Split: return opSplit(ctx, s, rng);
 		case EOp::Snap: return opSnap(ctx, s, rng);
 		case EOp::Polish: return opPolish(ctx, s, rng);
+		case EOp::Rectify: return opRectify(ctx, s, rng);
 		case EOp::Concat: break;  // binary: see evolveTile
 	}
 	return std::nullopt;
@@ -295,6 +297,56 @@ Program stitch(const EvidenceMap& map, const CoverageParams& cp, const FitParams
 			}
 		}
 		if (!changed) break;
+	}
+	// Square up to the map's dominant direction: the peak of the length-
+	// weighted histogram of line directions modulo 90 degrees. A line within
+	// rectify_rad of it is turned to it if its neighbourhood's fitness does
+	// not get worse (short faces of pillars and boxes, slightly skewed walls).
+	constexpr int kBins = 90;
+	std::vector<double> hist(kBins, 0.0);
+	for (size_t i = 0; i < lines.size(); i++)
+	{
+		if (!alive[i]) continue;
+		const Line& l = lines[i];
+		double a = std::atan2(l.p2.v - l.p1.v, l.p2.u - l.p1.u) * 180 / M_PI;
+		a = std::fmod(std::fmod(a, 90.0) + 90.0, 90.0);
+		hist[size_t(int(a) % kBins)] += std::hypot(l.p2.u - l.p1.u, l.p2.v - l.p1.v);
+	}
+	size_t peak = 0;
+	double peak_w = -1;
+	for (int b = 0; b < kBins; b++)
+	{
+		const double w = hist[size_t((b + kBins - 1) % kBins)] + hist[size_t(b)] + hist[size_t((b + 1) % kBins)];
+		if (w > peak_w)
+		{
+			peak_w = w;
+			peak = size_t(b);
+		}
+	}
+	// Refine the peak: length-weighted mean direction of the lines near it.
+	double sx = 0, sy = 0;
+	for (size_t i = 0; i < lines.size(); i++)
+	{
+		if (!alive[i]) continue;
+		const Line& l = lines[i];
+		const double turn = squareTurn(l, (double(peak) + 0.5) * M_PI / 180);
+		if (std::abs(turn) > 1.5 * M_PI / 180) continue;
+		// 4 x angle folds the four square directions onto one
+		const double a4 = 4 * std::atan2(l.p2.v - l.p1.v, l.p2.u - l.p1.u), w = std::hypot(l.p2.u - l.p1.u, l.p2.v - l.p1.v);
+		sx += w * std::cos(a4);
+		sy += w * std::sin(a4);
+	}
+	const double dominant = (sx != 0 || sy != 0) ? std::atan2(sy, sx) / 4 : (double(peak) + 0.5) * M_PI / 180;
+	for (size_t i = 0; i < lines.size(); i++)
+	{
+		if (!alive[i]) continue;
+		const double turn = squareTurn(lines[i], dominant);
+		if (std::abs(turn) < 1e-9 || std::abs(turn) > fp.rectify_rad) continue;
+		const Line r = rotateLine(lines[i], turn);
+		const CellRect area = unite(LineBuckets::bboxOf(lines[i], reach), LineBuckets::bboxOf(r, reach));
+		if (localF(area, {i}, {r}) > localF(area, {}, {}) + 1e-9) continue;
+		lines[i] = r;
+		buckets.insert(i, r);
 	}
 	Program out;
 	for (size_t i = 0; i < lines.size(); i++)

@@ -18,6 +18,7 @@ FitParams FitParams::FromOptions(const Options& o)
 	f.gap = o.gap_cells;
 	f.merge_angle_rad = o.merge_angle_deg * M_PI / 180.0;
 	f.snap = o.snap_cells;
+	f.rectify_rad = o.rectify_angle_deg * M_PI / 180.0;
 	return f;
 }
 
@@ -423,6 +424,60 @@ std::optional<State> opAddRandom(const EnhancedContext& ctx, const State& s, Rng
 	l.p1 = {rng.uniform(b.x0, b.x1 - 1), rng.uniform(b.y0, b.y1 - 1)};
 	l.p2 = {rng.uniform(b.x0, b.x1 - 1), rng.uniform(b.y0, b.y1 - 1)};
 	return replace(ctx, s, {}, {l});
+}
+
+Line rotateLine(const Line& l, double angle)
+{
+	const double mu = (l.p1.u + l.p2.u) / 2, mv = (l.p1.v + l.p2.v) / 2;
+	const double c = std::cos(angle), sn = std::sin(angle);
+	auto turn = [&](const CellPoint& p) {
+		const double du = p.u - mu, dv = p.v - mv;
+		return CellPoint{mu + c * du - sn * dv, mv + sn * du + c * dv};
+	};
+	Line out = l;
+	out.p1 = turn(l.p1);
+	out.p2 = turn(l.p2);
+	return out;
+}
+
+double squareTurn(const Line& l, double theta)
+{
+	const double a = std::atan2(l.p2.v - l.p1.v, l.p2.u - l.p1.u);
+	// difference modulo 90 degrees, in (-45, 45]
+	double d = std::fmod(theta - a, M_PI / 2);
+	if (d > M_PI / 4) d -= M_PI / 2;
+	if (d <= -M_PI / 4) d += M_PI / 2;
+	return d;
+}
+
+std::optional<State> opRectify(const EnhancedContext& ctx, const State& s, Rng& rng)
+{
+	const size_t n = s.program.size();
+	if (n < 2) return std::nullopt;
+	const size_t i = rng.index(uint32_t(n));
+	const Line& a = s.program.lines[i];
+	const double la = lengthOf(a);
+	// The longest neighbour (an end point of one within reach of the other)
+	// that is nearly parallel or perpendicular to a.
+	std::optional<size_t> ref;
+	double ref_len = la;
+	const double reach = ctx.fit.snap + 1.0;
+	for (size_t j = 0; j < n; j++)
+	{
+		const Line& b = s.program.lines[j];
+		const double lb = lengthOf(b);
+		if (j == i || lb <= ref_len) continue;
+		const double turn = std::abs(squareTurn(a, std::atan2(b.p2.v - b.p1.v, b.p2.u - b.p1.u)));
+		if (turn < 1e-9 || turn > ctx.fit.rectify_rad) continue;
+		const bool touching = distanceToLine(a.p1.u, a.p1.v, b) <= reach || distanceToLine(a.p2.u, a.p2.v, b) <= reach ||
+							  distanceToLine(b.p1.u, b.p1.v, a) <= reach || distanceToLine(b.p2.u, b.p2.v, a) <= reach;
+		if (!touching) continue;
+		ref = j;
+		ref_len = lb;
+	}
+	if (!ref) return std::nullopt;
+	const Line& b = s.program.lines[*ref];
+	return replace(ctx, s, {i}, {rotateLine(a, squareTurn(a, std::atan2(b.p2.v - b.p1.v, b.p2.u - b.p1.u)))});
 }
 
 State greedyCover(const EnhancedContext& ctx, Rng* rng)

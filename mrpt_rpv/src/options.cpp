@@ -136,6 +136,7 @@ const std::vector<KeyDef>& keyDefs()
 		def("gap_cells", &Options::gap_cells, "enhanced: gaps bridged by one line, cells"),
 		def("merge_angle_deg", &Options::merge_angle_deg, "enhanced: max angle between merged lines, deg"),
 		def("snap_cells", &Options::snap_cells, "enhanced: end point snap distance, cells"),
+		def("rectify_angle_deg", &Options::rectify_angle_deg, "enhanced: max turn to parallel/perpendicular, deg"),
 		def("mix_add", &Options::mix_add, "enhanced: probability of random line addition"),
 		def("mix_delete", &Options::mix_delete, "enhanced: probability of line deletion"),
 		def("mix_concat", &Options::mix_concat, "enhanced: probability of concatenation"),
@@ -145,6 +146,7 @@ const std::vector<KeyDef>& keyDefs()
 		def("mix_split", &Options::mix_split, "enhanced: probability of splitting a line at a gap"),
 		def("mix_snap", &Options::mix_snap, "enhanced: probability of snapping an end point"),
 		def("mix_polish", &Options::mix_polish, "enhanced: probability of a least-squares refit"),
+		def("mix_rectify", &Options::mix_rectify, "enhanced: probability of turning a line square to a neighbour"),
 		def("tile_size", &Options::tile_size, "enhanced: tile side, cells"),
 		def("tile_margin", &Options::tile_margin, "enhanced: tile overlap, cells"),
 		def("tile_population", &Options::tile_population, "enhanced: Programs per tile"),
@@ -266,16 +268,17 @@ void Options::validate() const
 	require(gap_cells >= 0 && gap_cells <= 1000, "gap_cells", "must be in [0, 1000]");
 	require(merge_angle_deg >= 0 && merge_angle_deg <= 45, "merge_angle_deg", "must be in [0, 45]");
 	require(snap_cells >= 0 && snap_cells <= 100, "snap_cells", "must be in [0, 100]");
+	require(rectify_angle_deg >= 0 && rectify_angle_deg <= 45, "rectify_angle_deg", "must be in [0, 45]");
 	const std::pair<double, const char*> mix[] = {{mix_add, "mix_add"}, {mix_delete, "mix_delete"},
 		{mix_concat, "mix_concat"}, {mix_hill, "mix_hill"}, {mix_propose, "mix_propose"},
-		{mix_merge, "mix_merge"}, {mix_split, "mix_split"}, {mix_snap, "mix_snap"}, {mix_polish, "mix_polish"}};
+		{mix_merge, "mix_merge"}, {mix_split, "mix_split"}, {mix_snap, "mix_snap"}, {mix_polish, "mix_polish"}, {mix_rectify, "mix_rectify"}};
 	double mix_sum = 0;
 	for (auto [p, k] : mix)
 	{
 		require(p >= 0 && p <= 1, k, "must be a probability in [0, 1]");
 		mix_sum += p;
 	}
-	require(std::abs(mix_sum - 1.0) <= 1e-6, "mix_propose", "the nine mix_* probabilities must sum to 1 (is " + format(mix_sum) + ")");
+	require(std::abs(mix_sum - 1.0) <= 1e-6, "mix_propose", "the ten mix_* probabilities must sum to 1 (is " + format(mix_sum) + ")");
 	require(tile_size >= 8 && tile_size <= 100000, "tile_size", "must be in [8, 100000] cells");
 	require(tile_margin >= 0 && tile_margin <= tile_size, "tile_margin", "must be in [0, tile_size]");
 	require(tile_population >= 2 && tile_population <= 10000, "tile_population", "must be in [2, 10000]");

@@ -21,6 +21,7 @@ struct FitParams
 	double merge_angle_rad = 0.105;
 	double snap = 3.0;
 	double seed_radius = 6.0;  //!< neighbourhood that sets a proposal's direction
+	double rectify_rad = 0.14;	//!< max turn to parallel / perpendicular
 
 	static FitParams FromOptions(const Options& o);
 };
@@ -58,6 +59,13 @@ std::optional<State> opSnap(const EnhancedContext& ctx, const State& s, Rng& rng
 std::optional<State> opPolish(const EnhancedContext& ctx, const State& s, Rng& rng);
 std::optional<State> opHill(const EnhancedContext& ctx, const State& s, Rng& rng);
 std::optional<State> opAddRandom(const EnhancedContext& ctx, const State& s, Rng& rng);
+std::optional<State> opRectify(const EnhancedContext& ctx, const State& s, Rng& rng);
+
+/** l turned about its middle by `angle` radians (counter-clockwise). */
+Line rotateLine(const Line& l, double angle);
+/** The turn (radians, |.| <= pi/4) that makes `l` parallel or perpendicular
+ * to direction `theta`. */
+double squareTurn(const Line& l, double theta);
 
 /** A first Program for a problem: proposals on uncovered cells (the heaviest
  * first, or in random order with `rng`), each kept if it lowers the fitness. */

@@ -94,20 +94,26 @@ struct Options : public mrpt::config::CLoadableOptions
 	/** An end point moves to a neighbour's intersection within this many
 	 * cells (corners and junctions). */
 	double snap_cells = 3.0;
+	/** A line within this many degrees of parallel or perpendicular to a
+	 * longer neighbour (or to the map's dominant direction) may be turned to
+	 * exactly that. */
+	double rectify_angle_deg = 8.0;
 	/** Operator mix of the enhanced mode, drawn once per generation (sum 1):
 	 * the paper's four, then propose (fit a line to uncovered wall cells),
 	 * merge (two collinear neighbours into one), split (a line at its largest
 	 * gap), snap (an end point to a corner/junction), polish (least-squares
-	 * refit of a line to the cells it explains). */
+	 * refit of a line to the cells it explains), rectify (turn a line parallel
+	 * or perpendicular to a longer neighbour). */
 	double mix_add = 0.02;
 	double mix_delete = 0.12;
 	double mix_concat = 0.02;
-	double mix_hill = 0.12;
+	double mix_hill = 0.10;
 	double mix_propose = 0.24;
 	double mix_merge = 0.14;
 	double mix_split = 0.06;
 	double mix_snap = 0.10;
-	double mix_polish = 0.18;
+	double mix_polish = 0.12;
+	double mix_rectify = 0.08;
 
 	// --- enhanced mode: tiles and their evolution ----------------------------
 	/** Side of the square tiles the map is split into, cells. */
