@@ -1,0 +1,235 @@
+// rpv-merge: the SE(2) transform between two maps (vector files or grid maps
+// vectorized first), with no initial guess; the merged vector map, an
+// overlay picture and a JSON report. A thin shell over
+// mrpt_rpv::alignSegmentMaps / mergeSegmentMaps.
+#include <mrpt/core/bits_math.h>
+#include <mrpt_rpv/io/atomic_file.h>
+#include <mrpt_rpv/io/errors.h>
+#include <mrpt_rpv/merging.h>
+#include <mrpt_rpv/version.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "app_support.h"
+
+namespace io = mrpt_rpv::io;
+using namespace rpv_apps;
+using nlohmann::json;
+
+namespace
+{
+const char* kTool = "rpv-merge";
+
+const char* kEpilogue = R"(
+INPUTS (A and B)
+   NAME.csv, NAME.geojson          vector maps as rpv-convert writes them
+   NAME.gridmap[.gz], NAME.yaml,   grid maps, vectorized first (options [RPV]
+   NAME.png/.pgm (--resolution)    of --config)
+
+OUTPUTS
+   -o MERGED.csv|.geojson|.svg     A's segments + B's moved into A's frame
+                                   (duplicates of A left out); .svg draws A
+                                   (black) and B moved (red). Repeatable.
+   --report R.json                 x, y, phi: pose of B's frame in A's frame
+                                   (p_A = Rot(phi) p_B + (x, y), metres,
+                                   radians), confidence in [0, 1], overlap,
+                                   inlier statistics, inputs, options, time.
+   --picture P.png|.svg            the overlay of A and B moved.
+
+EXIT CODES
+   0 the maps overlap (confidence >= --min-confidence): everything written;
+   1 failure (e.g. an output folder that cannot be written);
+   2 usage error or bad input (missing, corrupt or empty map): nothing written;
+   3 the maps do not overlap (or not unambiguously): only the report is
+     written, with "overlap": false and x, y, phi null.
+)";
+
+struct Cli
+{
+	std::string a, b, report, picture, config;
+	std::vector<std::string> outputs;
+	double resolution = 0, min_confidence = -1;
+	bool quiet = false;
+};
+
+int parseCli(int argc, char** argv, Cli& cli)
+{
+	TCLAP::CmdLine cmd("Estimates the transform between two maps (vector maps or grid maps) with no initial guess, "
+					   "and merges them.", ' ', versionText());
+	CliOutput out(kTool, kEpilogue);
+	cmd.setOutput(&out);
+	using S = TCLAP::ValueArg<std::string>;
+	TCLAP::MultiArg<std::string> o("o", "output", "Merged vector map: .csv, .geojson or .svg. Repeatable.", false, "FILE", cmd);
+	S report("", "report", "JSON report (pose of B in A, confidence, inliers).", false, "", "R.json", cmd);
+	S picture("", "picture", "Overlay picture of A and B moved (.png or .svg).", false, "", "FILE", cmd);
+	S config("", "config", "INI with sections [MERGE], [MERGE_MATCH] (refinement) and [RPV] (vectorizer).", false, "", "FILE.ini", cmd);
+	TCLAP::ValueArg<double> minc("", "min-confidence", "Override option accept_confidence (default 0.5).", false, -1, "C", cmd);
+	TCLAP::ValueArg<double> res("", "resolution", "Plain image inputs: metres per pixel.", false, 0, "M", cmd);
+	TCLAP::SwitchArg quiet("q", "quiet", "No progress or summary on stderr (errors remain).", cmd, false);
+	TCLAP::UnlabeledValueArg<std::string> a("A", "The reference map (the output frame).", true, "", "A", cmd);
+	TCLAP::UnlabeledValueArg<std::string> b("B", "The map to move onto A.", true, "", "B", cmd);
+	if (!cmd.parse(argc, argv)) return out.failed ? kBadInput : kOk;
+	cli = {a.getValue(), b.getValue(), report.getValue(), picture.getValue(), config.getValue(), o.getValue(),
+		res.getValue(), minc.getValue(), quiet.getValue()};
+	return -1;
+}
+
+void say(const Cli& cli, const std::string& s)
+{
+	if (!cli.quiet) std::cerr << s << "\n";
+}
+
+json inputJson(const VectorMap& m)
+{
+	json j = {{"path", m.path}, {"kind", m.kind}, {"segments", m.segments.size()}};
+	if (m.result) j["vectorize"] = m.result->summary();
+	return j;
+}
+
+json reportJson(const Cli& cli, const VectorMap& a, const VectorMap& b, const mrpt_rpv::MergeResult& r,
+	const mrpt_rpv::MergeOptions& mo, double ms, const std::vector<std::string>& written)
+{
+	json j;
+	j["tool"] = std::string(kTool) + " " + MRPT_RPV_VERSION_STRING;
+	j["a"] = inputJson(a);
+	j["b"] = inputJson(b);
+	j["overlap"] = r.overlap;
+	j["confidence"] = r.confidence;
+	// The pose only when it is meant: a non-overlapping pair has none.
+	j["x"] = r.overlap ? json(r.pose.x) : json(nullptr);
+	j["y"] = r.overlap ? json(r.pose.y) : json(nullptr);
+	j["phi"] = r.overlap ? json(r.pose.phi) : json(nullptr);
+	j["phi_deg"] = r.overlap ? json(mrpt::RAD2DEG(r.pose.phi)) : json(nullptr);
+	j["best_candidate"] = poseJson(r.pose);
+	j["inliers"] = {{"samples_a", r.samples_a}, {"samples_b", r.samples_b}, {"inliers_a", r.inliers_a},
+		{"inliers_b", r.inliers_b}, {"inlier_ratio_a", r.inlier_ratio_a}, {"inlier_ratio_b", r.inlier_ratio_b},
+		{"matched_length_m", r.matched_length_m}, {"margin_length_m", r.margin_length_m}, {"rms", r.rms},
+		{"ambiguity", r.ambiguity}};
+	j["search"] = {{"segments_a", r.segments_a}, {"segments_b", r.segments_b}, {"corners_a", r.corners_a},
+		{"corners_b", r.corners_b}, {"hypotheses", r.hypotheses}, {"candidates", r.candidates}};
+	j["refinement"] = matchJson(r.refinement);
+	j["options"] = {{"MERGE", optionsJson(mo, "MERGE")}, {"MERGE_MATCH", optionsJson(mo.refine, "MERGE_MATCH")}};
+	j["align_ms"] = ms;
+	j["summary"] = r.summary();
+	j["outputs"] = written;
+	(void)cli;
+	return j;
+}
+
+Overlay overlayOf(const VectorMap& a, const VectorMap& b, const mrpt_rpv::MergeResult& r)
+{
+	Overlay o;
+	o.lines.push_back({a.segments, "#202020", 2.0, "A"});
+	o.lines.push_back({mrpt_rpv::transformSegments(b.segments, r.pose), "#e62828", 1.2, "B moved into A"});
+	char t[160];
+	std::snprintf(t, sizeof(t), "A black, B red: x %.3f y %.3f phi %.2f deg, confidence %.2f", r.pose.x, r.pose.y,
+		mrpt::RAD2DEG(r.pose.phi), r.confidence);
+	o.title = t;
+	return o;
+}
+
+int run(const Cli& cli)
+{
+	mrpt_rpv::Options rpv;
+	mrpt_rpv::MergeOptions mo;
+	std::vector<std::string> warnings;
+	if (!cli.config.empty()) loadConfig(cli.config, &rpv, nullptr, &mo, &warnings);
+	for (const auto& w : warnings) std::cerr << kTool << ": warning: " << w << "\n";
+	if (cli.min_confidence >= 0) mo.accept_confidence = cli.min_confidence;
+	try
+	{
+		mo.validate();
+		rpv.validate();
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw io::InputError("options", e.what());
+	}
+	if (cli.outputs.empty() && cli.report.empty() && cli.picture.empty())
+		throw io::InputError(kTool, "nothing to write: give -o, --report or --picture (see --help)");
+	for (const auto& o : cli.outputs) checkVectorPath(o);
+	if (!cli.picture.empty()) checkPicturePath(cli.picture);
+	if (!cli.report.empty() && !endsWith(cli.report, ".json"))
+		throw io::InputError(cli.report, "the report must be a .json file");
+	io::LoadOptions lo;
+	lo.resolution = cli.resolution;
+	say(cli, "loading " + cli.a);
+	const VectorMap a = loadVectorMap(cli.a, rpv, lo);
+	say(cli, "loading " + cli.b);
+	const VectorMap b = loadVectorMap(cli.b, rpv, lo);
+	std::vector<std::string> all = cli.outputs;
+	if (!cli.picture.empty()) all.push_back(cli.picture);
+	if (!cli.report.empty()) all.push_back(cli.report);
+	for (const auto& o : all) io::prepareOutputFolder(o);
+
+	const auto t0 = std::chrono::steady_clock::now();
+	const auto r = mrpt_rpv::alignSegmentMaps(a.segments, b.segments, mo);
+	const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+	say(cli, a.path + " <- " + b.path + ": " + r.summary());
+	std::vector<std::string> written;
+	if (r.overlap)
+	{
+		const auto merged = mrpt_rpv::mergeSegmentMaps(a.segments, b.segments, r.pose, mo);
+		char pose[160];
+		std::snprintf(pose, sizeof(pose), "%.9g %.9g %.9g (x y phi: pose of B in A; confidence %.3f)", r.pose.x,
+			r.pose.y, r.pose.phi, r.confidence);
+		const std::map<std::string, std::string> meta = {{"source", a.path + " + " + b.path},
+			{"frame", "the frame of " + a.path}, {"transform_b_in_a", pose},
+			{"tool", std::string(kTool) + " " + MRPT_RPV_VERSION_STRING}};
+		const Overlay ov = overlayOf(a, b, r);
+		for (const auto& o : cli.outputs)
+		{
+			writeVectorMap(o, merged, meta, &ov);
+			written.push_back(o);
+		}
+		if (!cli.picture.empty())
+		{
+			writeOverlay(cli.picture, ov);
+			written.push_back(cli.picture);
+		}
+		say(cli, "merged map: " + std::to_string(merged.size()) + " segments (" + std::to_string(a.segments.size()) +
+					 " of A + " + std::to_string(merged.size() - a.segments.size()) + " of B)");
+	}
+	if (!cli.report.empty())
+	{
+		written.push_back(cli.report);
+		writeJson(cli.report, reportJson(cli, a, b, r, mo, ms, written));
+	}
+	for (const auto& w : written) say(cli, "  wrote " + w);
+	if (r.overlap) return kOk;
+	char msg[200];
+	std::snprintf(msg, sizeof(msg), "confidence %.3f < %.3f (inliers of the smaller map %.0f %%, ambiguity %.2f)",
+		r.confidence, mo.accept_confidence,
+		100 * (r.samples_a < r.samples_b ? r.inlier_ratio_a : r.inlier_ratio_b), r.ambiguity);
+	std::cerr << kTool << ": " << cli.a << " and " << cli.b
+			  << ": the maps do not overlap, or not unambiguously: " << msg << "; no merged map written\n";
+	return kNoOverlap;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	Cli cli;
+	if (const int code = parseCli(argc, argv, cli); code >= 0) return code;
+	try
+	{
+		return run(cli);
+	}
+	catch (const io::InputError& e)
+	{
+		std::cerr << kTool << ": " << e.what() << "\n";
+		return kBadInput;
+	}
+	catch (const std::invalid_argument& e)
+	{
+		std::cerr << kTool << ": " << e.what() << "\n";
+		return kBadInput;
+	}
+	catch (const std::exception& e)
+	{
+		std::cerr << kTool << ": " << e.what() << "\n";
+		return kFailure;
+	}
+}
