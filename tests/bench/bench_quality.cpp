@@ -74,6 +74,14 @@ struct Settings
 	std::vector<std::string> sweep_values;
 	std::string out_dir, table_file, tsv_file, plot_file;
 	bool plot_per_map = false, quiet = false;
+	/** Fixed points for the trade-off picture (e.g. PEERS.md's methods):
+	 * label, mean F1, mean segments. */
+	struct Reference
+	{
+		std::string label;
+		double f1 = 0, segments = 0;
+	};
+	std::vector<Reference> references;
 };
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -270,8 +278,8 @@ void writeTsv(const std::string& path, const std::vector<Row>& rows)
 // --- the trade-off picture ---------------------------------------------------
 
 /** The panels of one trade-off picture: the sweep's curve and each peer. */
-std::vector<PlotPanel> tradeoffPanels(
-	const std::vector<Mean>& ms, const std::string& sweep_prefix, const std::string& key, bool with_gt)
+std::vector<PlotPanel> tradeoffPanels(const std::vector<Mean>& ms, const std::string& sweep_prefix,
+	const std::string& key, bool with_gt, const std::vector<Settings::Reference>& refs)
 {
 	PlotPanel f1{"F1 against number of segments", "segments", "F1", true, {}};
 	PlotPanel gt{"ground truth: length recall against segments per true wall", "segments per ground-truth segment",
@@ -297,6 +305,12 @@ std::vector<PlotPanel> tradeoffPanels(
 		f1.series.push_back(p), gt.series.push_back(pg);
 		k++;
 	}
+	if (!refs.empty())
+	{
+		PlotSeries fixed{"fixed points (--reference)", "#7f7f7f", {}, {}, {}, false, PlotSeries::Marker::Diamond};
+		for (const auto& r : refs) fixed.x.push_back(r.segments), fixed.y.push_back(r.f1), fixed.tags.push_back(r.label);
+		f1.series.push_back(fixed);
+	}
 	f1.series.insert(f1.series.begin(), curve);
 	gt.series.insert(gt.series.begin(), curve_gt);
 	if (with_gt) return {f1, gt};
@@ -308,7 +322,7 @@ void writePlot(
 {
 	bool all_gt = !rows.empty();
 	for (const Row& r : rows) all_gt = all_gt && r.has_gt;
-	const auto panels = tradeoffPanels(means(rows), "rpv " + s.sweep_key + "=", s.sweep_key, all_gt);
+	const auto panels = tradeoffPanels(means(rows), "rpv " + s.sweep_key + "=", s.sweep_key, all_gt, s.references);
 	rpv_synth::writeFileAtomically(path, svgPlot(panels, title));
 }
 
@@ -342,6 +356,7 @@ int parseArgs(int argc, char** argv, Settings& s)
 	TCLAP::ValueArg<std::string> sweep("", "sweep", "Sweep one option, e.g. line_penalty=1,2,5,10: the trade-off curve", false, "", "KEY=V1,V2,...", cmd);
 	TCLAP::ValueArg<std::string> plot("", "plot", "Sweep: write the trade-off picture (SVG; mean over the maps)", false, "", "FILE.svg", cmd);
 	TCLAP::SwitchArg plot_per_map("", "plot-per-map", "Sweep: also FILE-MAP.svg for every map", cmd, false);
+	TCLAP::MultiArg<std::string> reference("", "reference", "Sweep picture: a fixed point LABEL=F1/SEGMENTS, e.g. a method of PEERS.md (repeatable)", false, "LABEL=F1/SEGS", cmd);
 	TCLAP::ValueArg<std::string> out_dir("o", "out-dir", "Write every method's segments to DIR/MAP/METHOD.csv", false, "", "DIR", cmd);
 	TCLAP::ValueArg<std::string> table("", "table", "Also write the markdown table to this file", false, "", "FILE.md", cmd);
 	TCLAP::ValueArg<std::string> tsv("", "tsv", "Also write every row as TSV", false, "", "FILE.tsv", cmd);
@@ -385,6 +400,21 @@ int parseArgs(int argc, char** argv, Settings& s)
 	}
 	s.plot_file = plot.getValue();
 	s.plot_per_map = plot_per_map.getValue();
+	for (const std::string& ref : reference.getValue())
+	{
+		const auto eq = ref.rfind('='), slash = ref.rfind('/');
+		Settings::Reference r;
+		try
+		{
+			if (eq == std::string::npos || slash == std::string::npos || slash < eq) throw std::invalid_argument("");
+			r = {ref.substr(0, eq), std::stod(ref.substr(eq + 1, slash - eq - 1)), std::stod(ref.substr(slash + 1))};
+		}
+		catch (const std::exception&)
+		{
+			throw std::invalid_argument("--reference '" + ref + "': expected LABEL=F1/SEGMENTS");
+		}
+		s.references.push_back(r);
+	}
 	s.out_dir = out_dir.getValue();
 	s.table_file = table.getValue();
 	s.tsv_file = tsv.getValue();
