@@ -212,6 +212,7 @@ MatchResult matchPoints(
 	double gate = std::min(o.max_corr_distance, index.maxDistance());
 	const double last_gate = std::min(o.min_corr_distance, gate);
 	res.stages = 1;
+	int stage_iterations = 0;
 	while (res.iterations < o.max_iterations)
 	{
 		const auto corr = correspond(index, points, res.pose, gate, o.surface_offset);
@@ -220,17 +221,21 @@ MatchResult matchPoints(
 		const Vec3 delta = solveStep(accumulate(corr, o.kernel, scale), o.damping);
 		res.pose.x += delta(0), res.pose.y += delta(1);
 		res.pose.phi = mrpt::math::wrapToPi(res.pose.phi + delta(2));
-		res.iterations++;
-		const bool small = std::hypot(delta(0), delta(1)) < o.min_step_translation &&
-						   std::abs(delta(2)) < o.min_step_rotation;
-		if (!small) continue;
+		res.iterations++, stage_iterations++;
+		const double dt = std::hypot(delta(0), delta(1)), dr = std::abs(delta(2));
+		const bool small = dt < o.min_step_translation && dr < o.min_step_rotation;
+		// A correspondence flip-flopping at noise level never gets below the
+		// thresholds: such a stage ends after max_stage_iterations.
+		const bool capped = stage_iterations >= o.max_stage_iterations;
+		if (!small && !capped) continue;
 		if (gate <= last_gate)
 		{
-			res.converged = true;
+			res.converged = small || (dt < 10 * o.min_step_translation && dr < 10 * o.min_step_rotation);
 			break;
 		}
 		gate = std::max(last_gate, gate * o.corr_decay);
 		res.stages++;
+		stage_iterations = 0;
 	}
 	finalize(index, points, o, res);
 	return res;

@@ -52,6 +52,7 @@ const std::vector<IniKey<O>>& defs()
 		iniKey("max_iterations", &O::max_iterations, "Gauss-Newton steps over all stages"),
 		iniKey("min_step_translation", &O::min_step_translation, "stage converged below this step, m"),
 		iniKey("min_step_rotation", &O::min_step_rotation, "... and this turn, rad"),
+		iniKey("max_stage_iterations", &O::max_stage_iterations, "a stage ends after this many steps anyway"),
 		iniKey("damping", &O::damping, "damping of the normal equations, relative to their largest diagonal entry"),
 		iniKey("min_range", &O::min_range, "scan ranges below this are ignored, m"),
 		iniKey("max_range", &O::max_range, "scan ranges above this are ignored, m (0: the scan's maxRange)"),
@@ -95,6 +96,7 @@ void MatchOptions::validate() const
 	requireOption(max_iterations >= 1 && max_iterations <= 100000, "max_iterations", "must be in [1, 100000]");
 	requireOption(min_step_translation > 0, "min_step_translation", "must be > 0");
 	requireOption(min_step_rotation > 0, "min_step_rotation", "must be > 0");
+	requireOption(max_stage_iterations >= 1 && max_stage_iterations <= 100000, "max_stage_iterations", "must be in [1, 100000]");
 	requireOption(damping >= 0 && damping <= 1, "damping", "must be in [0, 1]");
 	requireOption(min_range >= 0, "min_range", "must be >= 0");
 	requireOption(max_range >= 0, "max_range", "must be >= 0");

@@ -93,9 +93,14 @@ struct MatchOptions : public mrpt::config::CLoadableOptions
 	/** Iterations over all stages. Default 80. */
 	int max_iterations = 80;
 	/** A stage has converged when a step moves less than this, metres ... */
-	double min_step_translation = 1e-5;
+	double min_step_translation = 1e-4;
 	/** ... and turns less than this, radians. */
-	double min_step_rotation = 1e-6;
+	double min_step_rotation = 1e-5;
+	/** A stage ends after this many iterations anyway; if it is the last,
+	 * the match still counts as converged when its last step was below ten
+	 * times the two thresholds above (correspondences that flip between two
+	 * walls at noise level). Default 20. */
+	int max_stage_iterations = 20;
 	/** Damping of the normal equations, relative to their largest diagonal
 	 * entry: keeps unobservable directions at the guess. Default 1e-6. */
 	double damping = 1e-6;
@@ -235,8 +240,8 @@ struct MatchResult
 	double rms = 0;	 //!< RMS point-to-segment distance of the inliers, m
 	int iterations = 0;	 //!< Gauss-Newton steps over all stages
 	int stages = 0;	 //!< coarse-to-fine stages run
-	/** The last stage converged (steps below the thresholds) before
-	 * max_iterations. */
+	/** The last stage converged (see MatchOptions::min_step_translation and
+	 * max_stage_iterations) before max_iterations. */
 	bool converged = false;
 	/** n_inliers >= MatchOptions::min_points. */
 	bool enough_inliers = false;
