@@ -162,17 +162,20 @@ void picture(const MergeBenchConfig& c, const Pair& p, const TPose2D& est, const
 		{{p.segs_a, {}, 0, 0, 0, 2}, {mrpt_rpv::transformSegments(p.segs_b, est), {}, 220, 0, 0, 1}}, 10);
 }
 
-void benchPair(const MergeBenchConfig& c, const Pair& p, Methods& m, std::ostream& log)
+void benchPair(const MergeBenchConfig& c, const Pair& p, const std::vector<Methods*>& into, std::ostream& log)
 {
 	Stopwatch t0;
 	const auto r = mrpt_rpv::alignSegmentMaps(p.segs_a, p.segs_b, c.merge);
 	const double t_ours = t0.ms();
 	const auto e = poseError(r.pose, p.truth);
 	const bool ok = success(e, c);
-	m.ours.add(e, t_ours, ok);
-	m.vectorize_ms.push_back(p.vectorize_ms);
-	(ok ? m.conf_success : m.conf_failure).push_back(r.confidence);
-	(ok ? m.accepted_success : m.accepted_failure) += r.overlap ? 1 : 0;
+	for (Methods* m : into)
+	{
+		m->ours.add(e, t_ours, ok);
+		m->vectorize_ms.push_back(p.vectorize_ms);
+		(ok ? m->conf_success : m->conf_failure).push_back(r.confidence);
+		(ok ? m->accepted_success : m->accepted_failure) += r.overlap ? 1 : 0;
+	}
 	picture(c, p, r.pose, "ours");
 	char buf[400];
 	std::snprintf(buf, sizeof(buf), "  %-28s ours %7.3f m %7.3f deg conf %.2f (inl A %.2f B %.2f, %.1f m, amb %.2f, margin %.1f m) %6.1f ms",
@@ -182,7 +185,7 @@ void benchPair(const MergeBenchConfig& c, const Pair& p, Methods& m, std::ostrea
 	const double cells = double(p.a->getSizeX()) * p.a->getSizeY() + double(p.b->getSizeX()) * p.b->getSizeY();
 	if (c.max_aligner_cells > 0 && cells > c.max_aligner_cells)
 	{
-		m.skipped_aligner++;
+		for (Methods* m : into) m->skipped_aligner++;
 		log << " | CGridMapAligner skipped (" << cells << " cells)\n";
 		return;
 	}
@@ -193,8 +196,11 @@ void benchPair(const MergeBenchConfig& c, const Pair& p, Methods& m, std::ostrea
 	const TPose2D pm = alignMulti(*p.a, *p.b, nullptr);
 	const double t_multi = t2.ms();
 	const auto ep = poseError(pp, p.truth), em = poseError(pm, p.truth);
-	m.plain.add(ep, t_plain, success(ep, c));
-	m.multi.add(em, t_multi, success(em, c));
+	for (Methods* m : into)
+	{
+		m->plain.add(ep, t_plain, success(ep, c));
+		m->multi.add(em, t_multi, success(em, c));
+	}
 	std::snprintf(buf, sizeof(buf), " | plain %7.3f m %7.3f deg %7.1f ms | multi %7.3f m %7.3f deg %7.1f ms\n",
 		ep.pos_m, ep.ang_deg, t_plain, em.pos_m, em.ang_deg, t_multi);
 	log << buf;
@@ -245,18 +251,19 @@ void runMergeBench(const MergeBenchConfig& c, std::ostream& md)
 	md << "\n## Map merging (success: < " << 100 * c.ok_pos_m << " cm and < " << c.ok_ang_deg
 	   << " deg; random rotation in [-180, 180) deg, shift up to " << c.max_shift_m << " m; seed " << c.seed << ")\n";
 	mrpt_rpv::Rng rng(c.seed);
-	Methods halves, copies;
+	Methods halves, copies, all;
 	std::cerr << "building the halves...\n";
 	const auto hp = halvesPairs(c, rng);
 	for (const auto& p : hp)
 	{
-		benchPair(c, p, halves, std::cerr);
+		benchPair(c, p, {&halves, &all}, std::cerr);
 	}
 	std::cerr << "building the copies...\n";
 	const auto cp = copyPairs(c, rng);
-	for (const auto& p : cp) benchPair(c, p, copies, std::cerr);
+	for (const auto& p : cp) benchPair(c, p, {&copies, &all}, std::cerr);
 	table(md, "Overlapping halves of the simplemaps", halves);
 	table(md, "Grid maps vs moved copies of themselves", copies);
+	table(md, "All overlapping pairs", all);
 	if (c.non_overlap) nonOverlap(c, cp, md);
 }
 
