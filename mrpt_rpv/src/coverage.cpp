@@ -4,8 +4,8 @@
 #include <mrpt_rpv/target.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 
 namespace mrpt_rpv
 {
@@ -24,33 +24,53 @@ CoverageParams CoverageParams::FromOptions(const Options& o, double resolution)
 
 // ---------------------------------------------------------------- EvidenceMap
 
+EvidenceMap::CellClass EvidenceMap::classify(double p, const Options& o)
+{
+	CellClass c;
+	c.known = std::abs(2 * p - 1) > o.unknown_band;
+	c.wall = p >= o.occupied_threshold;
+	if (c.wall)
+		c.w = float(o.evidence_floor + (1.0 - o.evidence_floor) * evidenceWeight(p, o.unknown_band, o.confident_level));
+	return c;
+}
+
 EvidenceMap::EvidenceMap(const mrpt::maps::COccupancyGridMap2D& grid, const Options& o)
 	: m_w(int(grid.getSizeX())), m_h(int(grid.getSizeY()))
 {
-	build(occupancyProbabilities(grid), o);
+	// The grid stores 8-bit log-odds: classify the 256 values once.
+	static_assert(sizeof(mrpt::maps::COccupancyGridMap2D::cellType) == 1, "8-bit MRPT grid cells");
+	std::array<CellClass, 256> lut;
+	for (int i = 0; i < 256; i++)
+		lut[size_t(i)] = classify(
+			1.0 - mrpt::maps::COccupancyGridMap2D::l2p(mrpt::maps::COccupancyGridMap2D::cellType(int8_t(uint8_t(i)))), o);
+	const auto* raw = grid.getRawMap().data();
+	build([&](int x, int y) -> const CellClass& { return lut[uint8_t(raw[size_t(x) + size_t(y) * size_t(m_w)])]; }, o);
 }
 
 EvidenceMap::EvidenceMap(const std::vector<float>& p_occ, int width, int height, const Options& o)
 	: m_w(width), m_h(height)
 {
-	build(p_occ, o);
+	build([&](int x, int y) { return classify(p_occ[size_t(x) + size_t(y) * size_t(m_w)], o); }, o);
 }
 
-void EvidenceMap::build(const std::vector<float>& p, const Options& o)
+template <typename ClassOf>
+void EvidenceMap::build(ClassOf&& classOf, const Options& o)
 {
 	m_unknown_cost = float(o.unknown_line_weight);
 	// Region of interest: the bounding box of the known cells.
 	m_roi = {m_w, m_h, 0, 0};
 	for (int y = 0; y < m_h; y++)
+	{
+		int first = -1, last = -1;
 		for (int x = 0; x < m_w; x++)
-		{
-			const double pi = p[size_t(x) + size_t(y) * size_t(m_w)];
-			if (std::abs(2 * pi - 1) <= o.unknown_band) continue;
-			m_roi.x0 = std::min(m_roi.x0, x);
-			m_roi.y0 = std::min(m_roi.y0, y);
-			m_roi.x1 = std::max(m_roi.x1, x + 1);
-			m_roi.y1 = std::max(m_roi.y1, y + 1);
-		}
+			if (classOf(x, y).known)
+			{
+				if (first < 0) first = x;
+				last = x;
+			}
+		if (first < 0) continue;
+		m_roi = {std::min(m_roi.x0, first), std::min(m_roi.y0, y), std::max(m_roi.x1, last + 1), y + 1};
+	}
 	if (m_roi.empty())
 	{
 		m_roi = {};
@@ -58,35 +78,49 @@ void EvidenceMap::build(const std::vector<float>& p, const Options& o)
 	}
 	const int rw = m_roi.width(), rh = m_roi.height();
 	m_known.assign(size_t(rw) * size_t(rh), 0);
-	m_weight.assign(size_t(rw) * size_t(rh), 0.0f);
-	cv::Mat src(rh, rw, CV_8U, cv::Scalar(255));
+	m_row_start.assign(size_t(rh) + 1, 0);
 	for (int y = m_roi.y0; y < m_roi.y1; y++)
+	{
+		m_row_start[size_t(y - m_roi.y0)] = uint32_t(m_cells.size());
+		uint8_t* krow = m_known.data() + roiIndex(m_roi.x0, y);
 		for (int x = m_roi.x0; x < m_roi.x1; x++)
 		{
-			const double pi = p[size_t(x) + size_t(y) * size_t(m_w)];
-			const size_t r = roiIndex(x, y);
-			m_known[r] = std::abs(2 * pi - 1) > o.unknown_band;
-			if (pi < o.occupied_threshold) continue;
-			const double a = evidenceWeight(pi, o.unknown_band, o.confident_level);
-			const float w = float(o.evidence_floor + (1.0 - o.evidence_floor) * a);
-			m_weight[r] = w;
-			m_cells.push_back({float(x), float(y), w});
-			m_total_weight += w;
-			src.at<uint8_t>(y - m_roi.y0, x - m_roi.x0) = 0;
+			const CellClass& c = classOf(x, y);
+			krow[x - m_roi.x0] = c.known;
+			if (!c.wall) continue;
+			m_cells.push_back({float(x), float(y), c.w});
+			m_total_weight += c.w;
 		}
-	m_edt.assign(size_t(rw) * size_t(rh), 1e6f);
-	if (!m_cells.empty())
+	}
+	m_row_start[size_t(rh)] = uint32_t(m_cells.size());
+	// Distances to E near E: stamp a disc of radius kNear around each cell.
+	m_edt.assign(size_t(rw) * size_t(rh), kFar);
+	static const std::array<uint8_t, (2 * kNear + 1) * (2 * kNear + 1)> disc = [] {
+		std::array<uint8_t, (2 * kNear + 1) * (2 * kNear + 1)> d{};
+		for (int dy = -kNear; dy <= kNear; dy++)
+			for (int dx = -kNear; dx <= kNear; dx++)
+				d[size_t((dy + kNear) * (2 * kNear + 1) + dx + kNear)] =
+					uint8_t(std::min(double(kFar), std::round(16.0 * std::sqrt(dx * dx + dy * dy))));
+		return d;
+	}();
+	for (const EvidenceCell& c : m_cells)
 	{
-		cv::Mat dst;
-		cv::distanceTransform(src, dst, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-		for (int y = 0; y < rh; y++)
-			std::copy(dst.ptr<float>(y), dst.ptr<float>(y) + rw, m_edt.begin() + long(size_t(y) * size_t(rw)));
+		const int cx = int(c.u), cy = int(c.v);
+		for (int dy = -kNear; dy <= kNear; dy++)
+		{
+			const int y = cy + dy;
+			if (y < m_roi.y0 || y >= m_roi.y1) continue;
+			uint8_t* row = m_edt.data() + roiIndex(m_roi.x0, y);
+			const uint8_t* drow = disc.data() + size_t((dy + kNear) * (2 * kNear + 1) + kNear);
+			for (int dx = std::max(-kNear, m_roi.x0 - cx); dx <= std::min(kNear, m_roi.x1 - 1 - cx); dx++)
+				row[cx + dx - m_roi.x0] = std::min(row[cx + dx - m_roi.x0], drow[dx]);
+		}
 	}
 }
 
 float EvidenceMap::distanceToEvidence(double u, double v) const
 {
-	if (m_roi.empty()) return 1e6f;
+	if (m_roi.empty() || m_cells.empty()) return 1e6f;
 	// Bilinear between the four surrounding cell centres, clamped to the ROI.
 	const double fu = std::clamp(u, double(m_roi.x0), double(m_roi.x1 - 1));
 	const double fv = std::clamp(v, double(m_roi.y0), double(m_roi.y1 - 1));
@@ -96,7 +130,7 @@ float EvidenceMap::distanceToEvidence(double u, double v) const
 	const double tx = std::clamp(fu - x, 0.0, 1.0), ty = std::clamp(fv - y, 0.0, 1.0);
 	const double d00 = m_edt[roiIndex(x, y)], d10 = m_edt[roiIndex(x1, y)];
 	const double d01 = m_edt[roiIndex(x, y1)], d11 = m_edt[roiIndex(x1, y1)];
-	const double d = (1 - ty) * ((1 - tx) * d00 + tx * d10) + ty * ((1 - tx) * d01 + tx * d11);
+	const double d = ((1 - ty) * ((1 - tx) * d00 + tx * d10) + ty * ((1 - tx) * d01 + tx * d11)) / 16.0;
 	// Outside the ROI: at least as far as the ROI's edge.
 	return float(d + std::hypot(u - fu, v - fv));
 }
@@ -108,23 +142,19 @@ float EvidenceMap::drawCost(double u, double v) const
 	return m_known[roiIndex(cx, cy)] ? 1.0f : m_unknown_cost;
 }
 
-float EvidenceMap::weightAt(int cx, int cy) const
-{
-	if (cx < m_roi.x0 || cy < m_roi.y0 || cx >= m_roi.x1 || cy >= m_roi.y1) return 0;
-	return m_weight[roiIndex(cx, cy)];
-}
-
 std::vector<EvidenceCell> EvidenceMap::cellsIn(const CellRect& r) const
 {
 	std::vector<EvidenceCell> out;
-	const int x0 = std::max(r.x0, m_roi.x0), x1 = std::min(r.x1, m_roi.x1);
+	if (m_roi.empty()) return out;
 	const int y0 = std::max(r.y0, m_roi.y0), y1 = std::min(r.y1, m_roi.y1);
+	const auto byU = [](const EvidenceCell& c, float u) { return c.u < u; };
 	for (int y = y0; y < y1; y++)
-		for (int x = x0; x < x1; x++)
-		{
-			const float w = m_weight[roiIndex(x, y)];
-			if (w > 0) out.push_back({float(x), float(y), w});
-		}
+	{
+		const auto row_begin = m_cells.begin() + m_row_start[size_t(y - m_roi.y0)];
+		const auto row_end = m_cells.begin() + m_row_start[size_t(y - m_roi.y0) + 1];
+		auto it = std::lower_bound(row_begin, row_end, float(r.x0), byU);
+		for (; it != row_end && it->u < float(r.x1); ++it) out.push_back(*it);
+	}
 	return out;
 }
 

@@ -378,6 +378,7 @@ Result vectorizeEnhanced(
 		r.trace.push_back({0, r.elapsed_s, 0, 0});
 		return r;
 	}
+	r.timing.prepare_s = secondsSince(t0);
 	const CoverageParams cp = CoverageParams::FromOptions(o, grid.getResolution());
 	const FitParams fp = FitParams::FromOptions(o);
 	std::vector<Tile> tiles;
@@ -455,7 +456,9 @@ Result vectorizeEnhanced(
 
 	Program all;
 	for (const auto& tl : tile_lines) all.lines.insert(all.lines.end(), tl.begin(), tl.end());
+	r.timing.evolve_s = secondsSince(t0) - r.timing.prepare_s;
 	if (!cancelled) all = stitch(map, cp, fp, all);
+	r.timing.stitch_s = secondsSince(t0) - r.timing.prepare_s - r.timing.evolve_s;
 	for (const auto& oc : outcomes)
 	{
 		r.generations += oc.generations;

@@ -51,6 +51,7 @@ Result vectorize(
 		return r;
 	}
 	const PictureDistance pd(evidence, options.faint_offset, options.unknown_draw_weight);
+	r.timing.prepare_s = secondsSince(t0);
 	PaperEvolution evo(pd, options);
 	evo.createInitialPopulation();
 
@@ -112,6 +113,7 @@ Result vectorize(
 	r.generations = gen;
 	r.evaluations = evo.evaluations();
 	r.elapsed_s = secondsSince(t0);
+	r.timing.evolve_s = r.elapsed_s - r.timing.prepare_s;
 	r.trace = trace.finish();
 	return r;
 }

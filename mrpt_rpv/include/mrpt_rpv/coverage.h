@@ -98,6 +98,9 @@ struct CoverageParams
 class EvidenceMap
 {
    public:
+	/** Distances to E are exact up to this many cells. */
+	static constexpr int kNear = 6;
+	static constexpr uint8_t kFar = 255;  //!< "farther than kNear", 1/16 cells
 	EvidenceMap(const mrpt::maps::COccupancyGridMap2D& grid, const Options& o);
 	/** From explicit per-cell p_occ (row-major W x H), for tests. */
 	EvidenceMap(const std::vector<float>& p_occ, int width, int height, const Options& o);
@@ -111,24 +114,36 @@ class EvidenceMap
 	double totalWeight() const { return m_total_weight; }
 
 	/** Distance (cells) from (u, v) to the nearest centre of a cell of E,
-	 * bilinear between cell centres; large outside the region of interest. */
+	 * bilinear between cell centres; exact to 1/32 cell up to kNear cells,
+	 * at least kNear beyond (and outside the region of interest). */
 	float distanceToEvidence(double u, double v) const;
 	/** m(q) at the cell containing (u, v). */
 	float drawCost(double u, double v) const;
-	/** Cells of E inside `r` (global coordinates). */
+	/** Cells of E inside `r` (global coordinates), row by row. */
 	std::vector<EvidenceCell> cellsIn(const CellRect& r) const;
-	/** Weight of the cell (cx, cy) if it is in E, else 0. */
-	float weightAt(int cx, int cy) const;
 
    private:
-	void build(const std::vector<float>& p_occ, const Options& o);
+	/** What the map needs of one cell's p_occ. */
+	struct CellClass
+	{
+		bool known = false;	 //!< |2p - 1| > unknown_band
+		bool wall = false;	//!< p >= occupied_threshold
+		float w = 0;  //!< evidence weight of a wall cell
+	};
+	static CellClass classify(double p_occ, const Options& o);
+	/** classOf(x, y) for every cell; builds everything. */
+	template <typename ClassOf>
+	void build(ClassOf&& classOf, const Options& o);
 	int m_w = 0, m_h = 0;
 	CellRect m_roi;
-	std::vector<EvidenceCell> m_cells;
-	std::vector<int32_t> m_row_start;  //!< first cell of each ROI row in m_cells
-	std::vector<float> m_edt;  //!< over the ROI
+	std::vector<EvidenceCell> m_cells;	//!< row by row, x ascending
+	std::vector<uint32_t> m_row_start;	//!< first cell of each ROI row (+ end)
+	/** Distance from each ROI cell centre to the nearest cell of E, in 1/16
+	 * cell, up to kNear cells (kFar beyond): only distances within the reach
+	 * of the precision term matter, so it is stamped around each cell of E
+	 * instead of transforming the whole ROI. */
+	std::vector<uint8_t> m_edt;
 	std::vector<uint8_t> m_known;  //!< over the ROI
-	std::vector<float> m_weight;  //!< over the ROI, 0 outside E
 	double m_total_weight = 0;
 	float m_unknown_cost = 0.3f;
 	size_t roiIndex(int cx, int cy) const

@@ -51,6 +51,12 @@ struct Result
 	std::vector<TracePoint> trace;
 	/** Fitness evaluations performed. */
 	int64_t evaluations = 0;
+	/** Where the time went (seconds): building the target from the grid,
+	 * the evolution, and (enhanced mode) stitching the tiles. */
+	struct Timing
+	{
+		double prepare_s = 0, evolve_s = 0, stitch_s = 0;
+	} timing;
 
 	/** One line for logs: "N segments, F=..., G generations, T s (reason)". */
 	std::string summary() const;
