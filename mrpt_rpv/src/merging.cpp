@@ -309,6 +309,37 @@ std::vector<Solution> refineCandidates(
 	return out;
 }
 
+/** Proper crossings of a segment of `b` through a segment of `a` at more
+ * than 30 degrees, at least `margin` from the end points of both: walls that
+ * cut through walls, which a right alignment rarely produces. */
+size_t crossings(const std::vector<TSegment2D>& a, const std::vector<TSegment2D>& b, double margin)
+{
+	const double min_sin = std::sin(mrpt::DEG2RAD(30.0));
+	size_t n = 0;
+	for (const auto& sb : b)
+	{
+		const TPoint2D db = sb.point2 - sb.point1;
+		const double lb = db.norm();
+		if (lb <= 2 * margin) continue;
+		for (const auto& sa : a)
+		{
+			if (std::max(sa.point1.x, sa.point2.x) < std::min(sb.point1.x, sb.point2.x) ||
+				std::min(sa.point1.x, sa.point2.x) > std::max(sb.point1.x, sb.point2.x) ||
+				std::max(sa.point1.y, sa.point2.y) < std::min(sb.point1.y, sb.point2.y) ||
+				std::min(sa.point1.y, sa.point2.y) > std::max(sb.point1.y, sb.point2.y))
+				continue;
+			const TPoint2D da = sa.point2 - sa.point1;
+			const double la = da.norm();
+			const double den = da.x * db.y - da.y * db.x;
+			if (la <= 2 * margin || std::abs(den) < min_sin * la * lb) continue;
+			const TPoint2D w = sb.point1 - sa.point1;
+			const double ta = (w.x * db.y - w.y * db.x) / den, tb = (w.x * da.y - w.y * da.x) / den;
+			n += ta * la > margin && (1 - ta) * la > margin && tb * lb > margin && (1 - tb) * lb > margin;
+		}
+	}
+	return n;
+}
+
 /** Inlier statistics, ambiguity and confidence of the best solution. */
 void assess(
 	const std::vector<TSegment2D>& a, const std::vector<TSegment2D>& b,
@@ -339,8 +370,11 @@ void assess(
 	r.ambiguity = best.inliers ? double(second) / double(best.inliers) : 0.0;
 	r.margin_length_m = double(best.inliers - std::min(second, best.inliers)) * o.sample_step;
 	const double fraction = r.samples_a < r.samples_b ? r.inlier_ratio_a : r.inlier_ratio_b;
+	r.crossings = crossings(a, transformSegments(b, r.pose), o.crossing_end_margin);
+	r.crossing_rate = double(r.crossings) / std::max(1.0, r.matched_length_m);
+	const double q = r.crossing_rate / o.knee_crossing_rate;
 	r.confidence = saturate(fraction, o.half_confidence_fraction) *
-				   saturate(r.margin_length_m, o.half_confidence_margin);
+				   saturate(r.margin_length_m, o.half_confidence_margin) / (1 + q * q);
 	if (r.refinement.degeneracy.degenerate) r.confidence *= 0.25;
 	r.confidence = std::clamp(r.confidence, 0.0, 1.0);
 	r.overlap = r.confidence >= o.accept_confidence;
@@ -408,10 +442,10 @@ std::string MergeResult::summary() const
 	std::snprintf(buf, sizeof(buf),
 		"pose of B in A (%.4f, %.4f, %.3f deg), confidence %.3f (%s), inliers B %zu/%zu "
 		"(%.1f %%), A %zu/%zu (%.1f %%), %.1f m matched, rms %.4f m, ambiguity %.2f, "
-		"%zu/%zu corners, %zu hypotheses",
+		"%zu/%zu corners, %zu hypotheses, %zu crossings",
 		pose.x, pose.y, mrpt::RAD2DEG(pose.phi), confidence, overlap ? "overlap" : "no overlap",
 		inliers_b, samples_b, 100 * inlier_ratio_b, inliers_a, samples_a, 100 * inlier_ratio_a,
-		matched_length_m, rms, ambiguity, corners_a, corners_b, hypotheses);
+		matched_length_m, rms, ambiguity, corners_a, corners_b, hypotheses, crossings);
 	return buf;
 }
 

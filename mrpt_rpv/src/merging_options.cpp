@@ -33,6 +33,8 @@ const std::vector<IniKey<O>>& defs()
 		iniKey("distinct_angle_deg", &O::distinct_angle_deg, "... or turned more than this, deg"),
 		iniKey("half_confidence_margin", &O::half_confidence_margin, "margin over the next solution giving a margin term of 1/2, m"),
 		iniKey("half_confidence_fraction", &O::half_confidence_fraction, "inlier fraction giving an overlap term of 1/2"),
+		iniKey("knee_crossing_rate", &O::knee_crossing_rate, "crossings per matched metre giving a crossing term of 1/2"),
+		iniKey("crossing_end_margin", &O::crossing_end_margin, "crossings count this far from segment ends, m"),
 		iniKey("accept_confidence", &O::accept_confidence, "the maps overlap if confidence >= this"),
 		iniKey("duplicate_distance", &O::duplicate_distance, "merging: B segments within this of A are dropped, m"),
 	};
@@ -87,6 +89,8 @@ void MergeOptions::validate() const
 	requireOption(distinct_angle_deg > 0, "distinct_angle_deg", "must be > 0");
 	requireOption(half_confidence_margin > 0, "half_confidence_margin", "must be > 0");
 	requireOption(half_confidence_fraction > 0 && half_confidence_fraction < 1, "half_confidence_fraction", "must be in (0, 1)");
+	requireOption(knee_crossing_rate > 0, "knee_crossing_rate", "must be > 0");
+	requireOption(crossing_end_margin >= 0, "crossing_end_margin", "must be >= 0");
 	requireOption(accept_confidence >= 0 && accept_confidence <= 1, "accept_confidence", "must be in [0, 1]");
 	requireOption(duplicate_distance >= 0, "duplicate_distance", "must be >= 0");
 	refine.validate();

@@ -88,6 +88,12 @@ struct MergeOptions : public mrpt::config::CLoadableOptions
 	/** Inlier fraction (of the smaller map's samples) at which the overlap
 	 * term reaches 1/2. Default 0.15. */
 	double half_confidence_fraction = 0.15;
+	/** Crossings per matched metre (MergeResult::crossing_rate) at which the
+	 * crossing term of the confidence is 1/2. Default 0.1. */
+	double knee_crossing_rate = 0.1;
+	/** A crossing counts only this far from the end points of both
+	 * segments, metres. Default 0.2. */
+	double crossing_end_margin = 0.2;
 	/** The maps overlap (MergeResult::overlap) if confidence >= this.
 	 * Default 0.5. */
 	double accept_confidence = 0.5;
@@ -121,11 +127,13 @@ struct MergeResult
 {
 	/** The pose of B's frame in A's frame: p_A = Rot(phi) p_B + (x, y). */
 	mrpt::math::TPose2D pose{0, 0, 0};
-	/** In [0, 1]: F(f) M(m) with F(f) = 1 - 2^(-f / half_confidence_fraction),
-	 * f the inlier ratio of the map with fewer samples, and M(m) = 1 -
-	 * 2^(-m / half_confidence_margin), m = margin_length_m; times 1/4 if the
-	 * refinement is degenerate (e.g. the maps share only a corridor). Low for
-	 * maps that do not overlap and for ambiguous ones (symmetric buildings). */
+	/** In [0, 1]: F(f) M(m) X(c) with F(f) = 1 - 2^(-f /
+	 * half_confidence_fraction), f the inlier ratio of the map with fewer
+	 * samples; M(m) = 1 - 2^(-m / half_confidence_margin), m =
+	 * margin_length_m; X(c) = 1 / (1 + (c / knee_crossing_rate)^2), c =
+	 * crossing_rate; times 1/4 if the refinement is degenerate (e.g. the maps
+	 * share only a corridor). Low for maps that do not overlap and for
+	 * ambiguous ones (symmetric buildings). */
 	double confidence = 0;
 	/** confidence >= MergeOptions::accept_confidence. */
 	bool overlap = false;
@@ -146,6 +154,12 @@ struct MergeResult
 	/** Metres of B's walls that this solution explains and the best
 	 * distinct other one does not: (inliers_b - second's) * sample_step. */
 	double margin_length_m = 0;
+	/** Segments of B (moved) that cut through a segment of A at more than
+	 * 30 degrees, away from both end points (crossing_end_margin): walls
+	 * through walls, which a right alignment rarely produces ... */
+	size_t crossings = 0;
+	/** ... per metre of matched wall (crossings / max(1, matched_length_m)). */
+	double crossing_rate = 0;
 
 	// --- how it was found -------------------------------------------------------------
 	size_t segments_a = 0, segments_b = 0;	//!< segments used for corners

@@ -178,9 +178,9 @@ void benchPair(const MergeBenchConfig& c, const Pair& p, const std::vector<Metho
 	}
 	picture(c, p, r.pose, "ours");
 	char buf[400];
-	std::snprintf(buf, sizeof(buf), "  %-28s ours %7.3f m %7.3f deg conf %.2f (inl A %.2f B %.2f, %.1f m, amb %.2f, margin %.1f m) %6.1f ms",
+	std::snprintf(buf, sizeof(buf), "  %-28s ours %7.3f m %7.3f deg conf %.2f (inl A %.2f B %.2f, %.1f m, amb %.2f, margin %.1f m, X %.3f/m) %6.1f ms",
 		p.name.c_str(), e.pos_m, e.ang_deg, r.confidence, r.inlier_ratio_a, r.inlier_ratio_b, r.matched_length_m,
-		r.ambiguity, r.margin_length_m, t_ours);
+		r.ambiguity, r.margin_length_m, r.crossing_rate, t_ours);
 	log << buf;
 	const double cells = double(p.a->getSizeX()) * p.a->getSizeY() + double(p.b->getSizeX()) * p.b->getSizeY();
 	if (c.max_aligner_cells > 0 && cells > c.max_aligner_cells)
