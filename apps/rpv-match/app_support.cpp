@@ -115,6 +115,13 @@ void loadConfig(
 		warnings->push_back(path + ": no [RPV], [MATCH] or [MERGE] section: defaults used");
 }
 
+std::string iniText(const std::vector<std::pair<const mrpt::config::CLoadableOptions*, std::string>>& sections)
+{
+	mrpt::config::CConfigFileMemory ini;
+	for (const auto& [o, name] : sections) o->saveToConfigFile(ini, name);
+	return ini.getContent();
+}
+
 // --- inputs --------------------------------------------------------------------
 
 bool isVectorFile(const std::string& path)

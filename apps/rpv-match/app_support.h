@@ -71,6 +71,9 @@ void loadConfig(
 	const std::string& path, mrpt_rpv::Options* rpv, mrpt_rpv::MatchOptions* match,
 	mrpt_rpv::MergeOptions* merge, std::vector<std::string>* warnings = nullptr);
 
+/** A complete INI text of the given options, one [section] each. */
+std::string iniText(const std::vector<std::pair<const mrpt::config::CLoadableOptions*, std::string>>& sections);
+
 // --- inputs --------------------------------------------------------------------
 
 /** A map as rpv-match and rpv-merge take it: a vector file (CSV or GeoJSON as

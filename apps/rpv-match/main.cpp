@@ -4,6 +4,7 @@
 #include <mrpt/core/bits_math.h>
 #include <mrpt_rpv/io/atomic_file.h>
 #include <mrpt_rpv/io/errors.h>
+#include <mrpt_rpv/io/options_io.h>
 #include <mrpt_rpv/matching.h>
 #include <mrpt_rpv/version.h>
 
@@ -55,7 +56,7 @@ struct Cli
 	std::string map, scans, output, report, picture, config, guess, initial;
 	int index = -1;
 	double resolution = 0;
-	bool quiet = false;
+	bool quiet = false, dump_config = false;
 };
 
 int parseCli(int argc, char** argv, Cli& cli)
@@ -73,11 +74,17 @@ int parseCli(int argc, char** argv, Cli& cli)
 	S initial("", "initial-pose", "Rawlogs: the pose of the first scan, X,Y,PHI (PHI in degrees).", false, "", "X,Y,PHI", cmd);
 	TCLAP::ValueArg<double> res("", "resolution", "Plain image maps: metres per pixel.", false, 0, "M", cmd);
 	TCLAP::SwitchArg quiet("q", "quiet", "No progress or summary on stderr (errors remain).", cmd, false);
-	TCLAP::UnlabeledValueArg<std::string> map("MAP", "The vector map (or grid map).", true, "", "MAP", cmd);
-	TCLAP::UnlabeledValueArg<std::string> scans("SCANS", "The scans: .simplemap[.gz] or .rawlog.", true, "", "SCANS", cmd);
+	TCLAP::SwitchArg dump("", "dump-config", "Print the effective [MATCH] and [RPV] options as an INI file and exit.", cmd, false);
+	TCLAP::UnlabeledMultiArg<std::string> args("inputs", "MAP (the vector map, or a grid map) and SCANS (.simplemap[.gz] or .rawlog).", false, "MAP SCANS", cmd);
 	if (!cmd.parse(argc, argv)) return out.failed ? kBadInput : kOk;
-	cli = {map.getValue(), scans.getValue(), o.getValue(), report.getValue(), picture.getValue(), config.getValue(),
-		guess.getValue(), initial.getValue(), index.getValue(), res.getValue(), quiet.getValue()};
+	const auto& in = args.getValue();
+	if (in.size() > 2)
+	{
+		std::cerr << kTool << ": more than MAP and SCANS given: " << in[2] << "\nTry '" << kTool << " --help'.\n";
+		return kBadInput;
+	}
+	cli = {in.size() > 0 ? in[0] : "", in.size() > 1 ? in[1] : "", o.getValue(), report.getValue(), picture.getValue(), config.getValue(),
+		guess.getValue(), initial.getValue(), index.getValue(), res.getValue(), quiet.getValue(), dump.getValue()};
 	return -1;
 }
 
@@ -229,6 +236,12 @@ int run(const Cli& cli)
 	{
 		throw io::InputError("options", e.what());
 	}
+	if (cli.dump_config)
+	{
+		std::cout << iniText({{&mo, "MATCH"}}) << io::optionsIni(rpv);
+		return kOk;
+	}
+	if (cli.map.empty() || cli.scans.empty()) throw io::InputError(kTool, "give MAP and SCANS (see --help)");
 	if (cli.output.empty() && cli.report.empty() && cli.picture.empty())
 		throw io::InputError(kTool, "nothing to write: give -o, --report or --picture (see --help)");
 	if (!cli.output.empty() && !endsWith(cli.output, ".csv")) throw io::InputError(cli.output, "-o must be a .csv file");

@@ -5,6 +5,7 @@
 #include <mrpt/core/bits_math.h>
 #include <mrpt_rpv/io/atomic_file.h>
 #include <mrpt_rpv/io/errors.h>
+#include <mrpt_rpv/io/options_io.h>
 #include <mrpt_rpv/merging.h>
 #include <mrpt_rpv/version.h>
 
@@ -51,7 +52,7 @@ struct Cli
 	std::string a, b, report, picture, config;
 	std::vector<std::string> outputs;
 	double resolution = 0, min_confidence = -1;
-	bool quiet = false;
+	bool quiet = false, dump_config = false;
 };
 
 int parseCli(int argc, char** argv, Cli& cli)
@@ -68,11 +69,17 @@ int parseCli(int argc, char** argv, Cli& cli)
 	TCLAP::ValueArg<double> minc("", "min-confidence", "Override option accept_confidence (default 0.5).", false, -1, "C", cmd);
 	TCLAP::ValueArg<double> res("", "resolution", "Plain image inputs: metres per pixel.", false, 0, "M", cmd);
 	TCLAP::SwitchArg quiet("q", "quiet", "No progress or summary on stderr (errors remain).", cmd, false);
-	TCLAP::UnlabeledValueArg<std::string> a("A", "The reference map (the output frame).", true, "", "A", cmd);
-	TCLAP::UnlabeledValueArg<std::string> b("B", "The map to move onto A.", true, "", "B", cmd);
+	TCLAP::SwitchArg dump("", "dump-config", "Print the effective [MERGE], [MERGE_MATCH] and [RPV] options as an INI file and exit.", cmd, false);
+	TCLAP::UnlabeledMultiArg<std::string> maps("maps", "A (the reference map: the output frame) and B (the map to move onto A).", false, "A B", cmd);
 	if (!cmd.parse(argc, argv)) return out.failed ? kBadInput : kOk;
-	cli = {a.getValue(), b.getValue(), report.getValue(), picture.getValue(), config.getValue(), o.getValue(),
-		res.getValue(), minc.getValue(), quiet.getValue()};
+	const auto& ab = maps.getValue();
+	if (ab.size() > 2)
+	{
+		std::cerr << kTool << ": more than two maps given: " << ab[2] << "\nTry '" << kTool << " --help'.\n";
+		return kBadInput;
+	}
+	cli = {ab.size() > 0 ? ab[0] : "", ab.size() > 1 ? ab[1] : "", report.getValue(), picture.getValue(), config.getValue(), o.getValue(),
+		res.getValue(), minc.getValue(), quiet.getValue(), dump.getValue()};
 	return -1;
 }
 
@@ -147,6 +154,12 @@ int run(const Cli& cli)
 	{
 		throw io::InputError("options", e.what());
 	}
+	if (cli.dump_config)
+	{
+		std::cout << iniText({{&mo, "MERGE"}, {&mo.refine, "MERGE_MATCH"}}) << io::optionsIni(rpv);
+		return kOk;
+	}
+	if (cli.a.empty() || cli.b.empty()) throw io::InputError(kTool, "give the two maps A and B (see --help)");
 	if (cli.outputs.empty() && cli.report.empty() && cli.picture.empty())
 		throw io::InputError(kTool, "nothing to write: give -o, --report or --picture (see --help)");
 	for (const auto& o : cli.outputs) checkVectorPath(o);

@@ -8,6 +8,7 @@
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CRawlog.h>
 #include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/config/CConfigFile.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt_rpv/io/map_loader.h>
@@ -265,7 +266,7 @@ TEST(RpvMerge, BadInputExits2NamingTheFileAndWritesNothing)
 		{{d / "corrupt.gridmap.gz", d / "a.csv"}, "corrupt.gridmap.gz"},
 		{{d / "a.csv", d / "a.csv", "--config", d / "bad.ini"}, "candidatez"},
 		{{d / "a.csv", d / "a.csv", "-o", d / "m.dxf"}, "m.dxf: unknown output extension"},
-		{{d / "a.csv"}, "required arguments missing"},
+		{{d / "a.csv"}, "give the two maps A and B"},
 	};
 	for (const auto& c : cases)
 	{
@@ -277,6 +278,23 @@ TEST(RpvMerge, BadInputExits2NamingTheFileAndWritesNothing)
 		EXPECT_FALSE(fs::exists(d / "r.json")) << c.mention;
 		EXPECT_FALSE(fs::exists(d / "m.csv")) << c.mention;
 	}
+}
+
+TEST(RpvMerge, DumpConfigIsAValidIniOfTheEffectiveOptions)
+{
+	TempDir d;
+	writeText(d / "c.ini", "[MERGE]\ncandidates = 17\n[MERGE_MATCH]\nkernel = tukey\n");
+	const auto r = merge({"--dump-config", "--config", d / "c.ini", "--min-confidence", "0.7"});
+	ASSERT_EQ(r.code, 0) << r.err;
+	writeText(d / "dumped.ini", r.out);
+	mrpt_rpv::MergeOptions o;
+	mrpt::config::CConfigFile ini(d / "dumped.ini");
+	o.loadFromConfigFile(ini, "MERGE");
+	o.refine.loadFromConfigFile(ini, "MERGE_MATCH");
+	EXPECT_EQ(o.candidates, 17);
+	EXPECT_DOUBLE_EQ(o.accept_confidence, 0.7);
+	EXPECT_EQ(o.refine.kernel, mrpt_rpv::RobustKernel::Tukey);
+	EXPECT_NE(r.out.find("[RPV]"), std::string::npos);
 }
 
 // --- rpv-match ---------------------------------------------------------------------
@@ -339,6 +357,20 @@ TEST(RpvMatch, RawlogIsTrackedFromTheInitialPose)
 		EXPECT_NEAR(rows[i][5], truth[i].y, 2e-3) << "scan " << i;
 	}
 	(void)t0;
+}
+
+TEST(RpvMatch, DumpConfig)
+{
+	TempDir d;
+	const auto r = match({"--dump-config", "--config", exactMatchIni(d)});
+	ASSERT_EQ(r.code, 0) << r.err;
+	EXPECT_NE(r.out.find("[MATCH]"), std::string::npos);
+	EXPECT_NE(r.out.find("surface_offset"), std::string::npos);
+	writeText(d / "dumped.ini", r.out);
+	mrpt_rpv::MatchOptions o;
+	mrpt::config::CConfigFile ini(d / "dumped.ini");
+	o.loadFromConfigFile(ini, "MATCH");
+	EXPECT_EQ(o.surface_offset, 0.0);
 }
 
 TEST(RpvMatch, BadInputExits2NamingTheFile)
