@@ -6,6 +6,7 @@
 #include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPosePDFSOG.h>
+#include <mrpt/random/RandomGenerators.h>
 #include <mrpt/slam/CGridMapAligner.h>
 #include <mrpt/system/filesystem.h>
 #include <mrpt_rpv/io/map_loader.h>
@@ -122,8 +123,9 @@ TPose2D meanOf(const mrpt::poses::CPosePDF& pdf)
 
 /** CGridMapAligner on two plain grids (no result info: MRPT 2.5.8 crashes
  * copying it, see MRPT-NOTES.md 5). */
-TPose2D alignPlain(const COccupancyGridMap2D& a, const COccupancyGridMap2D& b)
+TPose2D alignPlain(const COccupancyGridMap2D& a, const COccupancyGridMap2D& b, uint64_t seed)
 {
+	mrpt::random::getRandomGenerator().randomize(uint32_t(seed));	// its RANSAC draws from the global one
 	mrpt::slam::CGridMapAligner al;
 	al.setMinLoggingLevel(mrpt::system::LVL_ERROR);
 	return meanOf(*al.Align(&a, &b, mrpt::poses::CPose2D()));
@@ -141,8 +143,9 @@ mrpt::maps::CMultiMetricMap gridAndPoints(const COccupancyGridMap2D& g)
 }
 
 /** CGridMapAligner on multimaps grid + points (ICP-refined modes). */
-TPose2D alignMulti(const COccupancyGridMap2D& a, const COccupancyGridMap2D& b, double* goodness)
+TPose2D alignMulti(const COccupancyGridMap2D& a, const COccupancyGridMap2D& b, uint64_t seed, double* goodness)
 {
+	mrpt::random::getRandomGenerator().randomize(uint32_t(seed));
 	const auto ma = gridAndPoints(a), mb = gridAndPoints(b);
 	mrpt::slam::CGridMapAligner al;
 	al.setMinLoggingLevel(mrpt::system::LVL_ERROR);
@@ -190,10 +193,10 @@ void benchPair(const MergeBenchConfig& c, const Pair& p, const std::vector<Metho
 		return;
 	}
 	Stopwatch t1;
-	const TPose2D pp = alignPlain(*p.a, *p.b);
+	const TPose2D pp = alignPlain(*p.a, *p.b, c.seed);
 	const double t_plain = t1.ms();
 	Stopwatch t2;
-	const TPose2D pm = alignMulti(*p.a, *p.b, nullptr);
+	const TPose2D pm = alignMulti(*p.a, *p.b, c.seed, nullptr);
 	const double t_multi = t2.ms();
 	const auto ep = poseError(pp, p.truth), em = poseError(pm, p.truth);
 	for (Methods* m : into)
