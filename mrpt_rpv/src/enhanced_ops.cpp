@@ -203,7 +203,7 @@ std::vector<size_t> walkWall(const EnhancedContext& ctx, CellPoint o, Dir d, dou
 }
 }  // namespace
 
-std::optional<Line> growLine(const EnhancedContext& ctx, size_t seed)
+std::optional<Line> growLine(const EnhancedContext& ctx, size_t seed, std::vector<size_t>* inliers)
 {
 	const auto& cells = ctx.problem.cells();
 	const EvidenceCell& s = cells[seed];
@@ -239,7 +239,9 @@ std::optional<Line> growLine(const EnhancedContext& ctx, size_t seed)
 	if (!fit) return std::nullopt;
 	// Once more along the fitted line, from its middle.
 	const CellPoint mid{(fit->p1.u + fit->p2.u) / 2, (fit->p1.v + fit->p2.v) / 2};
-	std::optional<Line> refit = fitSegment(gather(cells, walkWall(ctx, mid, direction(*fit), ctx.fit.band, ctx.fit.gap)), kTrim);
+	std::vector<size_t> along = walkWall(ctx, mid, direction(*fit), ctx.fit.band, ctx.fit.gap);
+	std::optional<Line> refit = fitSegment(gather(cells, along), kTrim);
+	if (inliers) *inliers = std::move(along);
 	Line out = refit ? *refit : *fit;
 	out.thickness = 1;
 	return clampLine(out, ctx.bounds);
@@ -492,10 +494,15 @@ State greedyCover(const EnhancedContext& ctx, Rng* rng)
 	}
 	else
 		std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cells[a].w > cells[b].w; });
+	// A seed on the wall of a line already proposed would propose it again.
+	std::vector<uint8_t> tried(cells.size(), 0);
+	std::vector<size_t> inliers;
 	for (size_t c : order)
 	{
-		if (s.dist[c] <= ctx.problem.params().cover_inner) continue;
-		const auto l = growLine(ctx, c);
+		if (tried[c] || s.dist[c] <= ctx.problem.params().cover_inner) continue;
+		const auto l = growLine(ctx, c, &inliers);
+		tried[c] = 1;
+		for (size_t k : inliers) tried[k] = 1;
 		if (!l || ctx.problem.editFitness(s, {}, {*l}) >= s.fitness) continue;
 		State child = prune(ctx, ctx.problem.edit(s, {}, {*l}));
 		if (child.fitness < s.fitness) s = std::move(child);

@@ -44,8 +44,9 @@ struct EnhancedContext
 
 /** A new line fitted to the wall through cell `seed` of the problem: the
  * direction that best explains the seed's neighbourhood, grown along the
- * wall across gaps up to fit.gap, refitted by least squares. */
-std::optional<Line> growLine(const EnhancedContext& ctx, size_t seed);
+ * wall across gaps up to fit.gap, refitted by least squares. The cells it
+ * was fitted to go to *inliers if given. */
+std::optional<Line> growLine(const EnhancedContext& ctx, size_t seed, std::vector<size_t>* inliers = nullptr);
 
 /** The enhanced operators. Each returns the child's state (built with
  * CoverageProblem::edit, parents untouched), or nullopt when it does not

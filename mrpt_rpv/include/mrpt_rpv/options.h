@@ -121,7 +121,7 @@ struct Options : public mrpt::config::CLoadableOptions
 	/** Overlap: each tile also sees this many cells around it. */
 	int tile_margin = 12;
 	/** Programs per tile population, and selected per generation. */
-	int tile_population = 10;
+	int tile_population = 6;
 	int tile_selection = 4;
 	/** Generations per tile: tile_generations + (wall cells of the tile) /
 	 * 4, stopping earlier after tile_stagnation generations without
