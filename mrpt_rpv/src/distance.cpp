@@ -263,12 +263,32 @@ DistanceTerms pictureDistance(const BinaryImage& X, const BinaryImage& Xp)
 {
 	if (X.width != Xp.width || X.height != Xp.height)
 		throw std::invalid_argument("pictureDistance: images differ in size");
-	const PictureDistance pd(binaryEvidence(X));
-	std::vector<int32_t> drawn;
-	for (size_t i = 0; i < Xp.data.size(); i++)
-		if (Xp.data[i]) drawn.push_back(int32_t(i));
-	DistanceScratch s;
-	return pd.evaluateCells(drawn, s);
+	const int W = X.width, H = X.height;
+	const size_t n = X.data.size();
+	// One distance buffer reused for the four terms (4 bytes per cell: the
+	// metrics call this on whole maps, next to the user's grid).
+	std::vector<float> f(n);
+	const float far = float(W + H);
+	// d(A, B, c): mean over the cells of A with colour c of the distance to
+	// the nearest cell of B with colour c; 0 if A has none, W+H if B has none.
+	auto term = [&](const BinaryImage& A, const BinaryImage& B, uint8_t c) {
+		bool any = false;
+		for (size_t i = 0; i < n && !any; i++) any = (A.data[i] != 0) == (c != 0);
+		if (!any) return 0.0;
+		for (size_t i = 0; i < n; i++) f[i] = ((B.data[i] != 0) == (c != 0)) ? 0.0f : far;
+		distanceTransformL1(f.data(), W, H);
+		double sum = 0;
+		size_t count = 0;
+		for (size_t i = 0; i < n; i++)
+			if ((A.data[i] != 0) == (c != 0)) sum += double(f[i]), count++;
+		return sum / double(count);
+	};
+	DistanceTerms t;
+	t.occ_xy = term(X, Xp, 1);
+	t.occ_yx = term(Xp, X, 1);
+	t.bg_xy = term(X, Xp, 0);
+	t.bg_yx = term(Xp, X, 0);
+	return t;
 }
 
 }  // namespace mrpt_rpv

@@ -83,9 +83,9 @@ Quality evaluateQuality(
 	const GridFrame frame = GridFrame::FromGrid(grid);
 	const int W = frame.width, H = frame.height;
 	const double tau = prm.tau_cells, tau2 = tau * tau;
-	const std::vector<float> p = occupancyProbabilities(grid);
-	BinaryImage O(W, H);
-	for (size_t i = 0; i < p.size(); i++) O.data[i] = p[i] >= prm.occupied_threshold;
+	// O and the free cells, one byte per cell (no float copy of the grid).
+	const BinaryImage O = occupiedMask(grid, prm.occupied_threshold);
+	const BinaryImage freeCells = freeMask(grid, prm.free_threshold);
 
 	Quality q;
 	q.n_segments = segments.size();
@@ -151,7 +151,7 @@ Quality evaluateQuality(
 			const bool near = nearO(u, v);
 			if (near)
 				n_good++;
-			else if (p[size_t(cx + cy * W)] <= prm.free_threshold)
+			else if (freeCells.data[size_t(cx + cy * W)])
 				n_violations++;
 		}
 	}

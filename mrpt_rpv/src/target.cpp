@@ -46,12 +46,27 @@ std::vector<float> occupancyProbabilities(const COccupancyGridMap2D& grid)
 	return p;
 }
 
+// Cells whose p_occ passes `test`, through a table of the 256 raw values.
+template <typename Test>
+static BinaryImage maskOf(const COccupancyGridMap2D& grid, Test&& test)
+{
+	const auto& lut = occupancyLut();
+	std::array<uint8_t, 256> pass{};
+	for (size_t i = 0; i < 256; i++) pass[i] = test(lut[i]) ? 1 : 0;
+	BinaryImage img(int(grid.getSizeX()), int(grid.getSizeY()));
+	const auto& raw = grid.getRawMap();
+	for (size_t i = 0; i < raw.size(); i++) img.data[i] = pass[uint8_t(raw[i])];
+	return img;
+}
+
 BinaryImage occupiedMask(const COccupancyGridMap2D& grid, double threshold)
 {
-	BinaryImage img(int(grid.getSizeX()), int(grid.getSizeY()));
-	const std::vector<float> p = occupancyProbabilities(grid);
-	for (size_t i = 0; i < p.size(); i++) img.data[i] = p[i] >= threshold;
-	return img;
+	return maskOf(grid, [&](float p) { return p >= threshold; });
+}
+
+BinaryImage freeMask(const COccupancyGridMap2D& grid, double threshold)
+{
+	return maskOf(grid, [&](float p) { return p <= threshold; });
 }
 
 Evidence binaryEvidence(const BinaryImage& X)

@@ -37,6 +37,8 @@ std::vector<float> occupancyProbabilities(
 /** The binary image O = {p_occ >= threshold} (the paper's X). */
 BinaryImage occupiedMask(
 	const mrpt::maps::COccupancyGridMap2D& grid, double threshold);
+/** The free cells {p_occ <= threshold}. */
+BinaryImage freeMask(const mrpt::maps::COccupancyGridMap2D& grid, double threshold);
 
 /** The paper's colours as weights: occ = X, free = not X. */
 Evidence binaryEvidence(const BinaryImage& X);
