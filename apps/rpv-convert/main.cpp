@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <charconv>
 #include <filesystem>
 #include <csignal>
 #include <cmath>
@@ -21,22 +22,33 @@ namespace io = mrpt_rpv::io;
 
 namespace
 {
-constexpr int kOk = 0, kFailure = 1, kBadInput = 2, kInterrupted = 130;
+constexpr int kOk = 0, kFailure = 1, kBadInput = 2;
 const char* kTool = "rpv-convert";
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void onSigint(int) { g_interrupted = true; }
+std::atomic<int> g_signal{0};  // the first SIGINT / SIGTERM received
+extern "C" void onStopSignal(int sig)
+{
+	int none = 0;
+	g_signal.compare_exchange_strong(none, sig);
+	g_interrupted = true;
+}
 
-/** Ctrl-C once: stop the evolution and write the best so far; twice: the
- * default action (SA_RESETHAND), i.e. exit at once. */
-void installSigint()
+/** SIGINT (Ctrl-C) or SIGTERM (kill, systemd, docker stop) once: stop the
+ * evolution and write the best so far; the same signal again: the default
+ * action (SA_RESETHAND), i.e. exit at once. */
+void installStopSignals()
 {
 	struct sigaction sa = {};
-	sa.sa_handler = onSigint;
+	sa.sa_handler = onStopSignal;
 	sa.sa_flags = SA_RESETHAND;
 	sigemptyset(&sa.sa_mask);
 	sigaction(SIGINT, &sa, nullptr);
+	sigaction(SIGTERM, &sa, nullptr);
 }
+
+/** 128 + the signal: 130 for SIGINT, 143 for SIGTERM (the shell's codes). */
+int interruptedExitCode() { return 128 + (g_signal.load() ? g_signal.load() : SIGINT); }
 
 const char* kEpilogue = R"(
 INPUTS (detected by content and extension)
@@ -59,8 +71,8 @@ OUTPUTS (by the extension of each -o, repeatable)
 
 EXIT CODES
    0 ok, 1 failure (e.g. an output folder that cannot be written),
-   2 usage error or bad input (nothing is written), 130 interrupted (Ctrl-C:
-   the best result so far is written).
+   2 usage error or bad input (nothing is written), 130 interrupted by
+   SIGINT (Ctrl-C), 143 by SIGTERM: the best result so far is written.
 )";
 
 /** TCLAP output: long help on stdout with our epilogue; a short error on
@@ -95,6 +107,7 @@ struct Cli
 	std::vector<Override> overrides;
 	double resolution = 0;
 	bool negate = false, dump_config = false, quiet = false;
+	uint64_t max_cells = mrpt_rpv::io::kDefaultMaxCells;
 };
 
 std::string versionText()
@@ -128,6 +141,7 @@ int parseCli(int argc, char** argv, Cli& cli)
 	TCLAP::SwitchArg negate("", "negate", "Plain images: black is free, white occupied.", cmd, false);
 	S scale("", "scale-semantics", "Meaning of 'mode: scale': mrpt (p_free = grey/255, as MRPT's loader) or ros (map_server: linear between the thresholds). Default mrpt.", false, "mrpt", "mrpt|ros", cmd);
 	S frame("", "frame", "Frame of the outputs: mrpt (the COccupancyGridMap2D's; default) or yaml (exact YAML origin and yaw).", false, "mrpt", "mrpt|yaml", cmd);
+	TCLAP::ValueArg<std::string> max_cells("", "max-cells", "Largest map accepted, cells (width x height; default 100000000): larger maps, images and gridmap headers are rejected as bad input before they are allocated.", false, "", "N", cmd);
 	TCLAP::SwitchArg quiet("q", "quiet", "No progress or summary; errors, warnings and the elapsed_ms line remain.", cmd, false);
 	TCLAP::UnlabeledMultiArg<std::string> inputs("maps", "Map files or folders (see INPUTS).", false, "MAP", cmd);
 	if (!cmd.parse(argc, argv)) return out.failed ? kBadInput : kOk;
@@ -137,6 +151,18 @@ int parseCli(int argc, char** argv, Cli& cli)
 	for (auto [arg, key] : {std::pair{&mode, "mode"}, {&seed, "seed"}, {&max_s, "max_seconds"},
 			 {&max_g, "max_generations"}, {&penalty, "line_penalty"}, {&cost, "line_cost"}})
 		if (arg->isSet()) cli.overrides.push_back({"--" + arg->getName(), key, arg->getValue()});
+	if (max_cells.isSet())
+	{
+		const std::string& v = max_cells.getValue();
+		uint64_t n = 0;
+		const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+		if (v.empty() || ec != std::errc() || ptr != v.data() + v.size() || n == 0)
+		{
+			std::cerr << kTool << ": --max-cells: '" << v << "' is not a positive integer\n";
+			return kBadInput;
+		}
+		cli.max_cells = n;
+	}
 	return -1;
 }
 
@@ -184,6 +210,7 @@ io::LoadOptions loadOptions(const Cli& cli)
 {
 	io::LoadOptions lo;
 	lo.resolution = cli.resolution;
+	lo.max_cells = cli.max_cells;
 	double x = 0, y = 0;
 	char comma = 0, extra = 0;
 	std::istringstream in(cli.origin);
@@ -272,8 +299,9 @@ int run(const Cli& cli)
 		report(maps[i], out, cli);
 	}
 	if (!g_interrupted) return kOk;
-	std::cerr << kTool << ": interrupted: the best result so far was written\n";
-	return kInterrupted;
+	std::cerr << kTool << ": interrupted (" << (g_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT")
+			  << "): the best result so far was written\n";
+	return interruptedExitCode();
 }
 }  // namespace
 
@@ -281,7 +309,7 @@ int main(int argc, char** argv)
 {
 	Cli cli;
 	if (const int code = parseCli(argc, argv, cli); code >= 0) return code;
-	installSigint();
+	installStopSignals();
 	try
 	{
 		return run(cli);

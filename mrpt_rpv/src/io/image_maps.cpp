@@ -2,6 +2,7 @@
 #include <mrpt/containers/yaml.h>
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/map_loader.h>
+#include "grid_limits.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -9,7 +10,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -70,7 +74,152 @@ struct Pixels
 	cv::Mat grey, alpha;
 };
 
-Pixels readPixels(const std::string& image, const std::string& named_by)
+/** Width and height of an image, from its header. */
+struct ImageSize
+{
+	uint64_t w = 0, h = 0;
+};
+
+uint32_t be(const unsigned char* p, int n)
+{
+	uint32_t v = 0;
+	for (int i = 0; i < n; i++) v = (v << 8) | p[i];
+	return v;
+}
+uint32_t le(const unsigned char* p, int n)
+{
+	uint32_t v = 0;
+	for (int i = n - 1; i >= 0; i--) v = (v << 8) | p[i];
+	return v;
+}
+
+/** The pixel size in the header of a PNG, PNM, BMP, JPEG or TIFF file
+ * (what OpenCV would decode); nullopt for other formats (which are not
+ * handed to OpenCV: its other decoders, e.g. OpenEXR, are no map formats). Throws InputError
+ * for a header of one of these formats that is cut or makes no sense. */
+std::optional<ImageSize> imageSizeFromHeader(const std::string& path, const std::string& who)
+{
+	std::ifstream f(path, std::ios::binary);
+	std::vector<unsigned char> h(64 * 1024);
+	f.read(reinterpret_cast<char*>(h.data()), std::streamsize(h.size()));
+	const size_t n = size_t(f.gcount());
+	h.resize(n);
+	const auto bad = [&](const char* what) {
+		return InputError(who, "'" + path + "': " + what);
+	};
+	auto starts = [&](std::initializer_list<unsigned char> m) {
+		return n >= m.size() && std::equal(m.begin(), m.end(), h.begin());
+	};
+	if (starts({0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a}))
+	{
+		if (n < 24 || std::memcmp(&h[12], "IHDR", 4) != 0) throw bad("corrupt PNG header");
+		return ImageSize{be(&h[16], 4), be(&h[20], 4)};
+	}
+	if (n >= 2 && h[0] == 'P' && h[1] >= '1' && h[1] <= '7')
+	{
+		if (h[1] == '7') return std::nullopt;  // PAM: not a map format
+		// "P5 <w> <h> ..." with blanks and # comments between the tokens.
+		size_t i = 2;
+		uint64_t v[2] = {0, 0};
+		for (auto& x : v)
+		{
+			for (;;)
+			{
+				while (i < n && std::isspace(h[i])) i++;
+				if (i < n && h[i] == '#')
+					while (i < n && h[i] != '\n' && h[i] != '\r') i++;
+				else break;
+			}
+			if (i >= n || !std::isdigit(h[i])) throw bad("corrupt PNM header");
+			for (; i < n && std::isdigit(h[i]); i++)
+			{
+				x = x * 10 + uint64_t(h[i] - '0');
+				if (x > (uint64_t(1) << 40)) throw bad("corrupt PNM header (absurd size)");
+			}
+		}
+		return ImageSize{v[0], v[1]};
+	}
+	if (starts({'B', 'M'}))
+	{
+		if (n < 26) throw bad("corrupt BMP header");
+		if (le(&h[14], 4) == 12) return ImageSize{le(&h[18], 2), le(&h[20], 2)};
+		const int32_t w = int32_t(le(&h[18], 4)), hh = int32_t(le(&h[22], 4));	// height < 0: top-down
+		return ImageSize{uint64_t(std::abs(int64_t(w))), uint64_t(std::abs(int64_t(hh)))};
+	}
+	if (starts({0xff, 0xd8}))
+	{
+		// Segments FF xx <length>; the size is in the first SOFn.
+		// (EXIF and other APPn segments come first; the SOF is well within
+		// the first MiB of any real file.)
+		std::ifstream j(path, std::ios::binary);
+		std::vector<unsigned char> all(1 << 20);
+		j.read(reinterpret_cast<char*>(all.data()), std::streamsize(all.size()));
+		all.resize(size_t(j.gcount()));
+		size_t i = 2;
+		while (i + 4 <= all.size())
+		{
+			if (all[i] != 0xff) throw bad("corrupt JPEG header");
+			const unsigned char m = all[i + 1];
+			if (m == 0xff)
+			{
+				i++;
+				continue;
+			}
+			if (m == 0xd8 || m == 0x01 || (m >= 0xd0 && m <= 0xd7))
+			{
+				i += 2;
+				continue;
+			}
+			const size_t len = be(&all[i + 2], 2);
+			if (len < 2) throw bad("corrupt JPEG header");
+			if (m >= 0xc0 && m <= 0xcf && m != 0xc4 && m != 0xc8 && m != 0xcc)
+			{
+				if (i + 9 > all.size()) break;
+				return ImageSize{be(&all[i + 7], 2), be(&all[i + 5], 2)};
+			}
+			if (m == 0xd9 || m == 0xda) break;	// end of image / start of scan before any SOF
+			i += 2 + len;
+		}
+		throw bad("corrupt JPEG header (no frame size before the image data)");
+	}
+	const bool tiff_le = starts({'I', 'I', 42, 0}), tiff_be = starts({'M', 'M', 0, 42});
+	if (tiff_le || tiff_be)
+	{
+		std::ifstream t(path, std::ios::binary);
+		auto rd = [&](size_t at, int bytes) -> uint32_t {
+			unsigned char b[4] = {0, 0, 0, 0};
+			t.clear();
+			t.seekg(std::streamoff(at));
+			t.read(reinterpret_cast<char*>(b), bytes);
+			if (!t || t.gcount() != bytes) throw bad("corrupt TIFF header");
+			return tiff_le ? le(b, bytes) : be(b, bytes);
+		};
+		const size_t ifd = rd(4, 4);
+		const uint32_t entries = rd(ifd, 2);
+		ImageSize s;
+		for (uint32_t e = 0; e < entries; e++)
+		{
+			const size_t at = ifd + 2 + size_t(e) * 12;
+			const uint32_t tag = rd(at, 2), type = rd(at + 2, 2);
+			if (tag != 256 && tag != 257) continue;
+			const uint32_t v = type == 3 ? rd(at + 8, 2) : rd(at + 8, 4);
+			(tag == 256 ? s.w : s.h) = v;
+		}
+		if (!s.w || !s.h) throw bad("corrupt TIFF header (no image width or length)");
+		return s;
+	}
+	return std::nullopt;
+}
+
+void checkPixelCount(const std::string& who, const std::string& image, uint64_t w, uint64_t h, uint64_t max_cells)
+{
+	if (w == 0 || h == 0) throw InputError(who, "'" + image + "' has no pixels (" + std::to_string(w) + " x " + std::to_string(h) + ")");
+	if (w > (uint64_t(1) << 31) || h > (uint64_t(1) << 31) || w * h > max_cells)
+		throw InputError(who, "'" + image + "' has " + std::to_string(w) + " x " + std::to_string(h) +
+								  " pixels: more than the limit of " + std::to_string(max_cells) + " cells");
+}
+
+Pixels readPixels(const std::string& image, const std::string& named_by, uint64_t max_cells)
 {
 	const std::string who = named_by.empty() ? image : named_by;
 	std::error_code ec;
@@ -78,6 +227,9 @@ Pixels readPixels(const std::string& image, const std::string& named_by)
 		throw InputError(who, "image file '" + image + "' not found");
 	if (fs::is_directory(image, ec) || fs::file_size(image, ec) == 0)
 		throw InputError(who, "image file '" + image + "' is empty or a folder");
+	const auto size = imageSizeFromHeader(image, who);
+	if (!size) throw InputError(who, "'" + image + "' is not a readable image (PNG, PGM/PPM, BMP, JPEG or TIFF)");
+	checkPixelCount(who, image, size->w, size->h, max_cells);
 	cv::Mat m;
 	try
 	{
@@ -88,6 +240,7 @@ Pixels readPixels(const std::string& image, const std::string& named_by)
 	}
 	if (m.empty() || m.dims != 2)
 		throw InputError(who, "'" + image + "' is not a readable image (PNG, PGM, BMP, JPG)");
+	checkPixelCount(who, image, uint64_t(m.cols), uint64_t(m.rows), max_cells);
 	if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 257.0);
 	else if (m.depth() != CV_8U)
 		throw InputError(who, "'" + image + "': unsupported pixel type (8 or 16 bits per channel expected)");
@@ -129,6 +282,13 @@ mrpt::maps::COccupancyGridMap2D gridFromPixels(
 {
 	const int W = px.grey.cols, H = px.grey.rows;
 	const double x0 = snapToResolution(origin.x, res), y0 = snapToResolution(origin.y, res);
+	// MRPT keeps limits and resolution in floats: an origin far from 0 or a
+	// tiny resolution could make setSize() allocate another (huge) grid.
+	const auto size = detail::predictGridSize(float(x0), float(x0 + W * res), float(y0), float(y0 + H * res), float(res));
+	if (!size || std::abs(size->nx - W) > 1 || std::abs(size->ny - H) > 1)
+		throw InputError(info.path, "the image of " + std::to_string(W) + " x " + std::to_string(H) +
+										" pixels does not fit an MRPT grid at this resolution and origin "
+										"(the grid's limits are floats: origin too far from 0 or resolution too small?)");
 	noteSnapped(info, "x", origin.x, x0, res);
 	noteSnapped(info, "y", origin.y, y0, res);
 	mrpt::maps::COccupancyGridMap2D g;
@@ -218,11 +378,17 @@ mrpt::math::TPose2D readOrigin(const std::string& path, const Yaml& root)
 	return {v[0], v[1], v[2]};
 }
 
+constexpr uintmax_t kMaxYamlBytes = 1 << 20;
+
 Yaml parseYamlFile(const std::string& path)
 {
 	std::error_code ec;
 	if (!fs::exists(path, ec)) throw InputError(path, "no such file");
 	if (fs::file_size(path, ec) == 0) throw InputError(path, "empty file");
+	// A map_server YAML is a few lines; a large file is something else.
+	if (fs::file_size(path, ec) > kMaxYamlBytes)
+		throw InputError(path, "is " + std::to_string(fs::file_size(path, ec)) +
+								   " bytes: too large for a ROS map_server YAML (at most " + std::to_string(kMaxYamlBytes) + ")");
 	Yaml root;
 	try
 	{
@@ -273,7 +439,7 @@ std::string imagePathOf(const std::string& yaml_path, const Yaml& root)
 }
 }  // namespace
 
-LoadedMap loadRosYaml(const std::string& path, ScaleSemantics scale)
+LoadedMap loadRosYaml(const std::string& path, ScaleSemantics scale, uint64_t max_cells)
 {
 	const Yaml root = parseYamlFile(path);
 	LoadedMap m;
@@ -290,7 +456,7 @@ LoadedMap loadRosYaml(const std::string& path, ScaleSemantics scale)
 	if (m.info.origin.phi != 0)
 		m.info.warnings.push_back(path + ": origin yaw " + std::to_string(m.info.origin.phi) +
 								  " rad is not applied to the MRPT grid (COccupancyGridMap2D has no rotation)");
-	const Pixels px = readPixels(m.info.image_path, path);
+	const Pixels px = readPixels(m.info.image_path, path, max_cells);
 	m.grid = gridFromPixels(px, res, {m.info.origin.x, m.info.origin.y}, m.info);
 	return m;
 }
@@ -308,7 +474,7 @@ LoadedMap loadImage(const std::string& path, const LoadOptions& options)
 	checkThresholds(path, m.info.image);
 	m.info.has_origin = true;
 	m.info.origin = {options.origin.x, options.origin.y, 0};
-	const Pixels px = readPixels(path, "");
+	const Pixels px = readPixels(path, "", options.max_cells);
 	m.grid = gridFromPixels(px, options.resolution, options.origin, m.info);
 	return m;
 }

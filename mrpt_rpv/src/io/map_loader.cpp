@@ -1,17 +1,22 @@
 // Format detection, MRPT gridmaps and map names.
 #include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/registerAllClasses.h>
 #include <mrpt/obs/registerAllClasses.h>
+#include <mrpt/rtti/CObject.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/map_loader.h>
+#include "grid_limits.h"
 #include "text_util.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -120,13 +125,159 @@ std::string shortReason(const std::exception& e)
 	return b == std::string::npos ? std::string("unknown error") : s.substr(b);
 }
 
-void checkGrid(const std::string& path, const mrpt::maps::COccupancyGridMap2D& g)
+void checkGrid(const std::string& path, const mrpt::maps::COccupancyGridMap2D& g, uint64_t max_cells)
 {
 	const double res = g.getResolution();
 	if (g.getSizeX() == 0 || g.getSizeY() == 0)
 		throw InputError(path, "the grid map has no cells");
 	if (!std::isfinite(res) || res <= 0)
 		throw InputError(path, "the grid map has an invalid resolution");
+	if (uint64_t(g.getSizeX()) * g.getSizeY() > max_cells)
+		throw InputError(path, "the grid map has more cells than the limit of " + std::to_string(max_cells));
+}
+
+std::string num(double v)
+{
+	std::ostringstream s;
+	s.precision(9);
+	s << v;
+	return s.str();
+}
+
+/** The decompressed bytes of a gridmap file, read on demand: never more
+ * than the header says the object needs (a gzip bomb or a header that
+ * claims 10^12 cells costs nothing). */
+class GridmapBytes
+{
+   public:
+	explicit GridmapBytes(const std::string& path) : m_path(path)
+	{
+		try
+		{
+			m_in.open(path);
+		}
+		catch (const std::exception& e)
+		{
+			throw InputError(path, std::string("cannot be opened (") + e.what() + ")");
+		}
+	}
+	/** Makes the first `n` bytes available; false if the file is shorter. */
+	bool need(size_t n)
+	{
+		while (m_data.size() < n && !m_eof)
+		{
+			// Grow by what the file holds, not by what the header claims.
+			const size_t chunk = std::clamp<size_t>(n - m_data.size(), 64 * 1024, 1024 * 1024);
+			const size_t old = m_data.size();
+			m_data.resize(old + chunk);
+			size_t got = 0;
+			try
+			{
+				got = m_in.Read(m_data.data() + old, chunk);
+			}
+			catch (const std::exception& e)
+			{
+				m_data.resize(old);
+				throw InputError(m_path, std::string("corrupt compressed data (") + e.what() + ")");
+			}
+			m_data.resize(old + got);
+			if (got == 0) m_eof = true;
+		}
+		return m_data.size() >= n;
+	}
+	const uint8_t* at(size_t pos) const { return m_data.data() + pos; }
+	size_t size() const { return m_data.size(); }
+	std::vector<uint8_t>& data() { return m_data; }
+
+   private:
+	std::string m_path;
+	mrpt::io::CFileGZInputStream m_in;
+	std::vector<uint8_t> m_data;
+	bool m_eof = false;
+};
+
+/** Reads and checks the serialized COccupancyGridMap2D's header and the
+ * lengths that follow it (MRPT 2.5.8's serializeFrom(), versions 0..6:
+ * bits per cell, size, limits, resolution, the cells, the options and the
+ * OWA weights vector), so that MRPT never allocates what the file cannot
+ * hold. Returns the object's byte length (at most; the rest is small). */
+size_t checkGridmapHeader(const std::string& path, GridmapBytes& b, uint64_t max_cells)
+{
+	const std::string truncated = "truncated or corrupt MRPT gridmap (the file ends inside the grid's header)";
+	size_t pos = 0;
+	auto take = [&](void* out, size_t n) {
+		if (!b.need(pos + n)) throw InputError(path, truncated);
+		std::memcpy(out, b.at(pos), n);
+		pos += n;
+	};
+	// CArchive::WriteObject(): (0x80 | name length), the name, a uint8
+	// version; files of MRPT < 0.5: a uint32 length, the name, an int32
+	// version.
+	uint8_t len = 0;
+	take(&len, 1);
+	size_t name_len = len & 0x7f;
+	const bool old_format = !(len & 0x80);
+	if (old_format)
+	{
+		uint8_t rest[3];
+		take(rest, 3);
+		name_len = size_t(len) | size_t(rest[0]) << 8 | size_t(rest[1]) << 16 | size_t(rest[2]) << 24;
+	}
+	if (name_len == 0 || name_len > 127) throw InputError(path, "not an MRPT archive (no object header)");
+	std::string name(name_len, '\0');
+	take(name.data(), name.size());
+	for (unsigned char c : name)
+		if (!(std::isalnum(c) || c == ':' || c == '_'))
+			throw InputError(path, "not an MRPT archive (bad class name)");
+	// Old names (e.g. CSensFrameProbSequence) are registered as aliases.
+	const auto* cls = mrpt::rtti::findRegisteredClass(name);
+	const std::string canonical = cls ? cls->className : name;
+	if (canonical != "mrpt::maps::COccupancyGridMap2D")
+		throw InputError(path, "holds a " + canonical + ", not a mrpt::maps::COccupancyGridMap2D");
+	uint32_t version = 0;
+	uint8_t bits = 8;
+	if (old_format) take(&version, 4);
+	else
+	{
+		uint8_t v8 = 0;
+		take(&v8, 1);
+		version = v8;
+	}
+	if (version > 6)
+		throw InputError(path, "COccupancyGridMap2D serialization version " + std::to_string(version) +
+								   " is not supported (MRPT 2.5 reads 0 to 6)");
+	if (version >= 2) take(&bits, 1);
+	if (bits != 8 && bits != 16)
+		throw InputError(path, "corrupt MRPT gridmap: " + std::to_string(bits) + " bits per cell (8 or 16 expected)");
+	uint32_t sx = 0, sy = 0;
+	float lim[5];  // x_min, x_max, y_min, y_max, resolution
+	take(&sx, 4);
+	take(&sy, 4);
+	take(lim, sizeof(lim));
+	const std::string limits = "x " + num(lim[0]) + ".." + num(lim[1]) + ", y " + num(lim[2]) + ".." +
+							   num(lim[3]) + ", resolution " + num(lim[4]);
+	const auto size = detail::predictGridSize(lim[0], lim[1], lim[2], lim[3], lim[4]);
+	if (!size)
+		throw InputError(path, "the grid map header has an invalid resolution or limits (" + limits +
+								   "; the resolution must be finite and > 0, and max > min)");
+	if (size->cells() > double(max_cells))
+		throw InputError(path, "the grid map header claims " + num(size->nx) + " x " + num(size->ny) + " cells (" +
+								   limits + "): more than the limit of " + std::to_string(max_cells) + " cells");
+	const size_t cells_bytes = size_t(size->cells()) * (bits / 8);
+	pos += cells_bytes;
+	if (!b.need(pos))
+		throw InputError(path, "truncated or corrupt MRPT gridmap: the header promises " + num(size->nx) + " x " + num(size->ny) +
+								   " cells, the file ends after " + std::to_string(b.size()) + " bytes");
+	if (version == 0) return pos + 1024;
+	// insertionOptions (20 bytes), likelihoodOptions up to OWA_weights (58).
+	pos += 20 + 58;
+	uint32_t owa = 0;
+	take(&owa, 4);
+	pos += size_t(owa) * 4;
+	if (!b.need(pos))
+		throw InputError(path, "truncated or corrupt MRPT gridmap: a list of " + std::to_string(owa) +
+								   " OWA weights runs past the end of the file");
+	return pos + 1024;	// the rest: a few flags and a small TMapGenericParams
 }
 }  // namespace
 
@@ -154,23 +305,27 @@ LoadedMap loadMap(const std::string& path, const LoadOptions& options)
 	switch (detectMapFormat(path))
 	{
 		case MapFormat::Gridmap:
-		case MapFormat::GridmapGz: return loadGridmap(path);
-		case MapFormat::RosYaml: return loadRosYaml(path, options.image.scale);
+		case MapFormat::GridmapGz: return loadGridmap(path, options.max_cells);
+		case MapFormat::RosYaml: return loadRosYaml(path, options.image.scale, options.max_cells);
 		case MapFormat::Image: return loadImage(path, options);
 	}
 	throw InputError(path, "unknown map format");
 }
 
-LoadedMap loadGridmap(const std::string& path)
+LoadedMap loadGridmap(const std::string& path, uint64_t max_cells)
 {
 	size_t n = 0;
 	const Head h = readHead(path, n);
 	registerClassesOnce();
+	GridmapBytes bytes(path);
+	const size_t object_size = checkGridmapHeader(path, bytes, max_cells);
+	bytes.need(object_size);
 	mrpt::serialization::CSerializable::Ptr obj;
 	try
 	{
-		mrpt::io::CFileGZInputStream f(path);
-		obj = mrpt::serialization::archiveFrom(f).ReadObject();
+		mrpt::io::CMemoryStream mem;
+		mem.assignMemoryNotOwn(bytes.data().data(), bytes.size());
+		obj = mrpt::serialization::archiveFrom(mem).ReadObject();
 	}
 	catch (const std::exception& e)
 	{
@@ -182,9 +337,9 @@ LoadedMap loadGridmap(const std::string& path)
 		throw InputError(
 			path, std::string("holds a ") + (obj ? obj->GetRuntimeClass()->className : "null object") +
 					  ", not a mrpt::maps::COccupancyGridMap2D");
-	checkGrid(path, *grid);
+	checkGrid(path, *grid, max_cells);
 	LoadedMap m;
-	m.grid = *grid;
+	m.grid = std::move(*grid);
 	m.info.path = path;
 	m.info.format = isGzip(h, n) ? MapFormat::GridmapGz : MapFormat::Gridmap;
 	return m;

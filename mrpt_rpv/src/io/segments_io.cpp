@@ -123,32 +123,57 @@ mrpt::math::TPoint2D pointOf(const std::string& path, const json& c)
 	return p;
 }
 
-void addLineString(const std::string& path, const json& coords, SegmentFile& f)
+[[noreturn]] void tooMany(const std::string& path, size_t max_segments)
+{
+	throw InputError(path, "more than " + std::to_string(max_segments) + " segments (the reader's limit)");
+}
+
+// A vector map takes well under 200 bytes per segment in either format;
+// a larger file (or one long line) is not read into memory.
+void checkFileSize(const std::string& path, size_t max_segments)
+{
+	std::error_code ec;
+	const double bytes = double(std::filesystem::file_size(path, ec));
+	if (!ec && bytes > 200.0 * double(max_segments) + 1e6)
+		throw InputError(path, std::to_string(uintmax_t(bytes)) + " bytes: too large for a vector map of at most " +
+								   std::to_string(max_segments) + " segments (the reader's limit)");
+}
+
+// JSON nesting accepted (a GeoJSON needs 6 or so).
+constexpr int kMaxJsonDepth = 64;
+// A GeometryCollection may hold collections: at most this deep.
+constexpr int kMaxGeoJsonDepth = 16;
+
+void addLineString(const std::string& path, const json& coords, SegmentFile& f, size_t max_segments)
 {
 	if (!coords.is_array()) throw InputError(path, "LineString coordinates are not an array");
 	for (size_t i = 1; i < coords.size(); i++)
+	{
+		if (f.segments.size() >= max_segments) tooMany(path, max_segments);
 		f.segments.push_back({pointOf(path, coords[i - 1]), pointOf(path, coords[i])});
+	}
 }
 
-void addGeometry(const std::string& path, const json& g, SegmentFile& f)
+void addGeometry(const std::string& path, const json& g, SegmentFile& f, size_t max_segments, int depth)
 {
 	if (!g.is_object() || !g.contains("type")) return;
+	if (depth > kMaxGeoJsonDepth) throw InputError(path, "GeometryCollections nested too deep");
 	const std::string type = g["type"].is_string() ? g["type"].get<std::string>() : "";
-	if (type == "LineString") addLineString(path, g.value("coordinates", json()), f);
+	if (type == "LineString") addLineString(path, g.value("coordinates", json()), f, max_segments);
 	else if (type == "MultiLineString")
-		for (const auto& l : g.value("coordinates", json::array())) addLineString(path, l, f);
+		for (const auto& l : g.value("coordinates", json::array())) addLineString(path, l, f, max_segments);
 	else if (type == "GeometryCollection")
-		for (const auto& sub : g.value("geometries", json::array())) addGeometry(path, sub, f);
+		for (const auto& sub : g.value("geometries", json::array())) addGeometry(path, sub, f, max_segments, depth + 1);
 }
 
-void addGeoJson(const std::string& path, const json& j, SegmentFile& f)
+void addGeoJson(const std::string& path, const json& j, SegmentFile& f, size_t max_segments, bool top = true)
 {
 	if (!j.is_object()) throw InputError(path, "not a GeoJSON object");
 	const std::string type = j.value("type", "");
-	if (type == "FeatureCollection")
-		for (const auto& feat : j.value("features", json::array())) addGeoJson(path, feat, f);
-	else if (type == "Feature") addGeometry(path, j.value("geometry", json()), f);
-	else addGeometry(path, j, f);
+	if (type == "FeatureCollection" && top)
+		for (const auto& feat : j.value("features", json::array())) addGeoJson(path, feat, f, max_segments, false);
+	else if (type == "Feature") addGeometry(path, j.value("geometry", json()), f, max_segments, 0);
+	else addGeometry(path, j, f, max_segments, 0);
 }
 }  // namespace
 
@@ -169,9 +194,10 @@ void writeSegmentsCsv(const std::string& path, const SegmentFile& file)
 	});
 }
 
-SegmentFile readSegmentsCsv(const std::string& path)
+SegmentFile readSegmentsCsv(const std::string& path, size_t max_segments)
 {
 	std::ifstream in = openInput(path);
+	checkFileSize(path, max_segments);
 	SegmentFile f;
 	std::string line;
 	bool first = true;
@@ -184,6 +210,7 @@ SegmentFile readSegmentsCsv(const std::string& path)
 			parseCsvComment(t, f);
 			continue;
 		}
+		if (f.segments.size() >= max_segments) tooMany(path, max_segments);
 		parseCsvLine(path, n, t, first, f);
 		first = false;
 	}
@@ -201,13 +228,28 @@ void writeSegmentsGeoJson(const std::string& path, const SegmentFile& file)
 	writeTextAtomically(path, [&](std::ostream& o) { o << j.dump(1) << "\n"; });
 }
 
-SegmentFile readSegmentsGeoJson(const std::string& path)
+SegmentFile readSegmentsGeoJson(const std::string& path, size_t max_segments)
 {
 	std::ifstream in = openInput(path);
+	checkFileSize(path, max_segments);
 	json j;
 	try
 	{
-		j = json::parse(in);
+		// Nesting deeper than any GeoJSON needs is rejected while parsing
+		// (nlohmann's parser and destructor recurse: a file of 100000 '['
+		// would overflow the stack).
+		const json::parser_callback_t guard = [](int depth, json::parse_event_t, json&) {
+			if (depth > kMaxJsonDepth) throw InputError("", "");
+			return true;
+		};
+		try
+		{
+			j = json::parse(in, guard);
+		}
+		catch (const InputError&)
+		{
+			throw InputError(path, "not a GeoJSON vector map (nested deeper than " + std::to_string(kMaxJsonDepth) + " levels)");
+		}
 	}
 	catch (const json::exception& e)
 	{
@@ -216,7 +258,7 @@ SegmentFile readSegmentsGeoJson(const std::string& path)
 	SegmentFile f;
 	try
 	{
-		addGeoJson(path, j, f);
+		addGeoJson(path, j, f, max_segments);
 		if (j.is_object() && j.contains("rpv") && j["rpv"].is_object())
 			for (const auto& [k, v] : j["rpv"].items())
 				f.meta[k] = v.is_string() ? v.get<std::string>() : v.dump();
@@ -228,12 +270,12 @@ SegmentFile readSegmentsGeoJson(const std::string& path)
 	return f;
 }
 
-SegmentFile readSegments(const std::string& path)
+SegmentFile readSegments(const std::string& path, size_t max_segments)
 {
 	std::ifstream in = openInput(path);
 	char c = 0;
 	while (in.get(c) && std::isspace(static_cast<unsigned char>(c))) {}
-	return c == '{' ? readSegmentsGeoJson(path) : readSegmentsCsv(path);
+	return c == '{' ? readSegmentsGeoJson(path, max_segments) : readSegmentsCsv(path, max_segments);
 }
 
 }  // namespace mrpt_rpv::io

@@ -80,6 +80,11 @@ struct ImageParams
  * - raw: v = grey (255 - grey if negate); v/100 if v <= 100, else 0.5. */
 double pixelOccupancy(uint8_t grey, uint8_t alpha, const ImageParams& params);
 
+/** Default LoadOptions::max_cells: 100 million cells (e.g. 10000 x 10000,
+ * 500 m x 500 m at 5 cm; the largest map of the development set has 5.2
+ * million). */
+inline constexpr uint64_t kDefaultMaxCells = 100'000'000;
+
 /** What the caller knows about a map that the file does not say. */
 struct LoadOptions
 {
@@ -91,6 +96,11 @@ struct LoadOptions
 	/** Plain images: how pixels are read. ROS YAMLs use their own keys and
 	 * take only `image.scale` from here. */
 	ImageParams image;
+	/** The largest map accepted, in cells (width x height). A map, image or
+	 * gridmap header that claims more is an InputError before anything of
+	 * that size is allocated (files from other people's robots and tools may
+	 * be corrupt or hostile). */
+	uint64_t max_cells = kDefaultMaxCells;
 };
 
 /** Where a loaded map came from and what the loader noticed. */
@@ -129,18 +139,29 @@ LoadedMap loadMap(const std::string& path, const LoadOptions& options = {});
 
 /** A serialized COccupancyGridMap2D, plain or gzip-compressed. A truncated
  * file or one holding another MRPT class (named in the message) is an
- * InputError. */
-LoadedMap loadGridmap(const std::string& path);
+ * InputError. The header (class, version, limits, resolution, and the
+ * lengths that follow) is checked before MRPT deserializes it: a
+ * non-finite or non-positive resolution, empty or inverted limits, more
+ * than `max_cells` cells, or fewer bytes than the header promises are
+ * InputErrors, and at most the bytes such a grid needs are decompressed. */
+LoadedMap loadGridmap(const std::string& path, uint64_t max_cells = kDefaultMaxCells);
 
 /** A ROS map_server YAML: `image` (relative to the YAML's folder),
  * `resolution` (required, finite, > 0), `origin` [x, y, yaw] (default 0),
  * `negate`, `occupied_thresh`, `free_thresh`, `mode` (defaults of
  * ImageParams, with a warning). `scale` chooses what `mode: scale` means. */
 LoadedMap loadRosYaml(
-	const std::string& path, ScaleSemantics scale = ScaleSemantics::Mrpt);
+	const std::string& path, ScaleSemantics scale = ScaleSemantics::Mrpt,
+	uint64_t max_cells = kDefaultMaxCells);
 
 /** A plain image read with options.image; needs options.resolution > 0.
- * Image row 0 is the top (max y) of the map. */
+ * Image row 0 is the top (max y) of the map.
+ *
+ * Both image loaders read the pixel size from the file header (PNG, PNM,
+ * BMP, JPEG, TIFF) before decoding: an image of more than max_cells pixels,
+ * or one whose resolution and origin would give the MRPT grid (float
+ * limits) another size than the image, is an InputError before the pixels
+ * or the grid are allocated. */
 LoadedMap loadImage(const std::string& path, const LoadOptions& options);
 
 /** The name of a map file without folder and map extensions:
