@@ -8,8 +8,10 @@
 #include <mrpt_rpv/selection.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <mutex>
 #include <thread>
 
@@ -392,6 +394,8 @@ Result vectorizeEnhanced(
 	std::atomic<size_t> lines_done{0};	// lines of the finished tiles
 	std::atomic<bool> stop{false};
 	std::mutex mutex;  // guards `improvement`
+	std::mutex wake_mutex;
+	std::condition_variable wake;  // a tile finished: report at once
 	double improvement = 0;	 // sum over finished tiles of (best - empty) fitness
 	double empty_total = 0;
 	auto worker = [&]() {
@@ -413,7 +417,11 @@ Result vectorizeEnhanced(
 				std::lock_guard<std::mutex> lock(mutex);
 				improvement += outcomes[k].best.fitness - outcomes[k].initial_fitness;
 			}
-			done.fetch_add(1);
+			{
+				std::lock_guard<std::mutex> lock(wake_mutex);
+				done.fetch_add(1);
+			}
+			wake.notify_all();
 		}
 	};
 	// The empty Program leaves every wall cell of every tile unexplained.
@@ -431,8 +439,12 @@ Result vectorizeEnhanced(
 	int64_t last_traced = 0;
 	for (bool finished = false; !finished;)
 	{
-		finished = done.load() == tiles.size();
-		if (!finished) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+		{
+			// Progress every 20 ms, and at once when the last tile is done
+			// (no polling delay: small maps take a few milliseconds).
+			std::unique_lock<std::mutex> lock(wake_mutex);
+			finished = wake.wait_for(lock, std::chrono::milliseconds(20), [&] { return done.load() == tiles.size(); });
+		}
 		Progress p;
 		p.generation = generations.load();
 		p.elapsed_s = secondsSince(t0);

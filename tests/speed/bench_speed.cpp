@@ -4,7 +4,7 @@
 //   rpv-bench-speed [--repeat N] MAP_NAME...      (names of share/maps or
 //                                                  ../shared/maps, no extension)
 //   rpv-bench-speed --scaling MAP_NAME            1x, 4x, 16x copies of a map
-//   rpv-bench-speed --threads MAP_NAME            1 vs 2 worker threads
+//   rpv-bench-speed --threads MAP_NAME...         1 vs 2 worker threads
 #include <mrpt_rpv/metrics.h>
 #include <mrpt_rpv/vectorize.h>
 
@@ -67,19 +67,26 @@ int scaling(const std::string& name, int repeat)
 	return 0;
 }
 
-int threads(const std::string& name, int repeat)
+int threads(const std::vector<std::string>& maps, int repeat)
 {
-	const auto g = rpv_speed::loadNamedMap(name);
-	Options o1, o2;
-	o1.threads = 1;
-	o2.threads = 2;
-	Result r1, r2;
-	const double t1 = rpv_speed::timeMin(repeat, [&] { r1 = vectorize(g, o1); });
-	const double t2 = rpv_speed::timeMin(repeat, [&] { r2 = vectorize(g, o2); });
 	std::printf("| map | 1 thread ms | 2 threads ms | speed-up | same result |\n|---|---:|---:|---:|---|\n");
-	std::printf("| %s | %.1f | %.1f | %.2f | %s |\n", name.c_str(), t1 * 1e3, t2 * 1e3, t1 / t2,
-				r1.program == r2.program ? "yes" : "NO");
-	return r1.program == r2.program ? 0 : 1;
+	bool all_same = true;
+	for (const auto& name : maps)
+	{
+		const auto g = rpv_speed::loadNamedMap(name);
+		Options o1, o2;
+		o1.threads = 1;
+		o2.threads = 2;
+		Result r1, r2;
+		const double t1 = rpv_speed::timeMin(repeat, [&] { r1 = vectorize(g, o1); });
+		const double t2 = rpv_speed::timeMin(repeat, [&] { r2 = vectorize(g, o2); });
+		const bool same = r1.program == r2.program;
+		all_same = all_same && same;
+		std::printf("| %s | %.1f | %.1f | %.2f | %s |\n", name.c_str(), t1 * 1e3, t2 * 1e3, t1 / t2,
+					same ? "yes" : "NO");
+		std::fflush(stdout);
+	}
+	return all_same ? 0 : 1;
 }
 }  // namespace
 
@@ -112,7 +119,7 @@ int main(int argc, char** argv)
 			return 2;
 		}
 		if (mode == "scaling") return scaling(maps[0], repeat);
-		if (mode == "threads") return threads(maps[0], repeat);
+		if (mode == "threads") return threads(maps, repeat);
 		return tableVsHough(maps, repeat);
 	}
 	catch (const std::exception& e)
