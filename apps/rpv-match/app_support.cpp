@@ -366,9 +366,7 @@ void writePng(const std::string& path, const Overlay& o)
 			for (const auto& q : p.points) im.drawCircle(f.u(q.x), f.v(q.y), 3, c, 1);
 	}
 	if (!o.title.empty()) im.textOut(4, 4, o.title, mrpt::img::TColor(0, 0, 0));
-	io::writeAtomically(path, [&](const std::string& tmp) {
-		if (!im.saveToFile(tmp)) throw OutputError(path, "cannot write the PNG picture");
-	});
+	io::writeImageAtomically(path, im);  // CImage::saveToFile() misses a full disk
 }
 
 std::string num(double v)

@@ -2,7 +2,8 @@
 
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>
-#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/img/CImage.h>
+#include <mrpt/io/CMemoryStream.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/serialization/CArchive.h>
@@ -271,21 +272,32 @@ std::string slurp(const std::string& path)
 	return s.str();
 }
 
+/** Writes `text` over the temporary file `tmp` of the output `path`;
+ * a failed write (disk full) is an OutputError. */
+void rewriteChecked(const std::string& tmp, const std::string& path, const std::string& text)
+{
+	std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+	f << text;
+	f.close();
+	if (!f) throw OutputError(path, "write failed (disk full?)");
+}
+
 void writeGridmap(const std::string& path, const mrpt::maps::COccupancyGridMap2D& g)
 {
-	io::writeAtomically(path, [&](const std::string& tmp) {
-		mrpt::io::CFileGZOutputStream f(tmp);
-		mrpt::serialization::archiveFrom(f) << g;
-	});
+	// In memory first: MRPT's gzip file stream does not report a full disk.
+	mrpt::io::CMemoryStream mem;
+	mrpt::serialization::archiveFrom(mem) << g;
+	const auto* data = static_cast<const uint8_t*>(mem.getRawBufferData());
+	io::writeGzipAtomically(path, std::vector<uint8_t>(data, data + mem.getTotalBytesCount()));
 }
 
 /** ROS map_server pair as the development maps are exported: grey = 255 *
  * p_free (mid-grey unknown), `mode: scale` (MRPT's reading). */
 void writeRosMap(const std::string& yaml, const std::string& pgm, const mrpt::maps::COccupancyGridMap2D& g)
 {
-	io::writeAtomically(pgm, [&](const std::string& tmp) {
-		if (!g.saveAsBitmapFile(tmp)) throw OutputError(pgm, "cannot write the PGM image");
-	});
+	mrpt::img::CImage img;
+	g.getAsImage(img);	// what saveAsBitmapFile() writes, which misses a full disk
+	io::writeImageAtomically(pgm, img);
 	io::writeTextAtomically(yaml, [&](std::ostream& o) {
 		char buf[256];
 		std::snprintf(buf, sizeof(buf), "origin: [%.9g, %.9g, 0.0]\n", double(g.getXMin()), double(g.getYMin()));
@@ -332,7 +344,7 @@ void writeSvgWithPath(const std::string& path, const io::ExportData& d, const st
 			p << "   <circle cx=\"" << io::roundNano(q.x) << "\" cy=\"" << io::roundNano(q.y) << "\" r=\"" << w << "\"/>\n";
 		p << "  </g>\n ";
 		svg.insert(end, p.str());
-		std::ofstream(tmp, std::ios::binary | std::ios::trunc) << svg;
+		rewriteChecked(tmp, path, svg);
 	});
 }
 
@@ -403,7 +415,7 @@ Outcome process(const Keyframes& kf, const Config& c, const std::string& out_dir
 		io::writeReport(tmp, d);
 		json j = json::parse(slurp(tmp));
 		j["slam_post"] = slamJson(kf, c, grid, out, out_dir);
-		std::ofstream(tmp, std::ios::binary | std::ios::trunc) << j.dump(1) << "\n";
+		rewriteChecked(tmp, files[8], j.dump(1) + "\n");
 	});
 	out.written = files;
 	return out;

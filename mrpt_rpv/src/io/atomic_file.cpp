@@ -1,4 +1,6 @@
 #include <fcntl.h>
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/io/zip.h>
 #include <mrpt_rpv/io/atomic_file.h>
 #include <mrpt_rpv/io/errors.h>
 #include <sys/stat.h>
@@ -101,6 +103,29 @@ void writeTextAtomically(
 		if (!f) throw OutputError(path, "write failed (disk full?)");
 		f.close();
 		if (f.fail()) throw OutputError(path, "write failed (disk full?)");
+	});
+}
+
+void writeBytesAtomically(const std::string& path, const std::vector<uint8_t>& bytes)
+{
+	writeTextAtomically(path, [&](std::ostream& o) {
+		o.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+	});
+}
+
+void writeGzipAtomically(const std::string& path, const std::vector<uint8_t>& bytes)
+{
+	writeAtomically(path, [&](const std::string& tmp) {
+		{
+			mrpt::io::CFileGZOutputStream f;
+			if (!f.open(tmp)) throw OutputError(path, "cannot open for writing");
+			if (f.Write(bytes.data(), bytes.size()) != bytes.size())
+				throw OutputError(path, "write failed (disk full?)");
+			f.close();
+		}
+		std::vector<uint8_t> back;
+		if (!mrpt::io::zip::decompress_gz_file(tmp, back) || back != bytes)
+			throw OutputError(path, "write failed (disk full?)");
 	});
 }
 

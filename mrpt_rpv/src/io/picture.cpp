@@ -1,8 +1,10 @@
 // The grid with the segments over it: SVG (metres, y up) and PNG (north up).
+#include <mrpt/img/CImage.h>
 #include <mrpt_rpv/io/atomic_file.h>
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/outputs.h>
 #include <mrpt_rpv/io/segments_io.h>
+#include "png_util.h"
 #include "text_util.h"
 
 #include <opencv2/core.hpp>
@@ -168,17 +170,15 @@ void writePngOverlay(const std::string& path, const ExportData& data)
 		cv::line(img, a, b, kSegmentBgr, thick, cv::LINE_AA, 4);
 		for (const cv::Point& e : {a, b}) cv::circle(img, e, thick * 16, kEndpointBgr, -1, cv::LINE_AA, 4);
 	}
-	writeAtomically(path, [&](const std::string& tmp) {
-		bool ok = false;
-		try
-		{
-			ok = cv::imwrite(tmp, img);
-		}
-		catch (const cv::Exception&)
-		{
-		}
-		if (!ok) throw OutputError(path, "PNG write failed");
-	});
+	writeBytesAtomically(path, encodePng(path, img));
+}
+
+void writeImageAtomically(const std::string& path, const mrpt::img::CImage& img)
+{
+	cv::Mat m;
+	img.asCvMat(m, mrpt::img::SHALLOW_COPY);
+	const auto dot = path.find_last_of('.');
+	writeBytesAtomically(path, encodeImage(path, m, dot == std::string::npos ? ".png" : lower(path.substr(dot))));
 }
 
 }  // namespace mrpt_rpv::io

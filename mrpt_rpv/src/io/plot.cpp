@@ -3,6 +3,7 @@
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/outputs.h>
 
+#include "png_util.h"
 #include "text_util.h"
 
 #include <opencv2/core.hpp>
@@ -175,17 +176,7 @@ void writeFitnessPlot(const std::string& path, const ExportData& data)
 		return;
 	}
 	const cv::Mat img = pngPlot(l, trace, title);
-	writeAtomically(path, [&](const std::string& tmp) {
-		bool ok = false;
-		try
-		{
-			ok = cv::imwrite(tmp, img);
-		}
-		catch (const cv::Exception&)
-		{
-		}
-		if (!ok) throw OutputError(path, "PNG write failed");
-	});
+	writeBytesAtomically(path, encodePng(path, img));
 }
 
 }  // namespace mrpt_rpv::io

@@ -1,9 +1,11 @@
 // An MRPT 3-D scene: the grid (as MRPT draws it) and the segments as a
 // CSetOfLines slightly above it, both in the output frame.
+#include <mrpt/io/CMemoryStream.h>
 #include <mrpt/opengl/COpenGLScene.h>
 #include <mrpt/opengl/CSetOfLines.h>
 #include <mrpt/opengl/CSetOfObjects.h>
 #include <mrpt/poses/CPose3D.h>
+#include <mrpt/serialization/CArchive.h>
 #include <mrpt_rpv/io/atomic_file.h>
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/outputs.h>
@@ -43,9 +45,11 @@ void writeScene(const std::string& path, const ExportData& data)
 	mrpt::opengl::COpenGLScene scene;
 	scene.insert(gridObject(data));
 	scene.insert(linesObject(data));
-	writeAtomically(path, [&](const std::string& tmp) {
-		if (!scene.saveToFile(tmp)) throw OutputError(path, "3Dscene write failed");
-	});
+	// As COpenGLScene::saveToFile() writes it, but with every write checked.
+	mrpt::io::CMemoryStream mem;
+	mrpt::serialization::archiveFrom(mem) << scene;
+	const auto* bytes = static_cast<const uint8_t*>(mem.getRawBufferData());
+	writeGzipAtomically(path, std::vector<uint8_t>(bytes, bytes + mem.getTotalBytesCount()));
 }
 
 }  // namespace mrpt_rpv::io

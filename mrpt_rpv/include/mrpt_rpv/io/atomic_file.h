@@ -3,9 +3,16 @@
 // all.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
+
+namespace mrpt::img
+{
+class CImage;
+}
 
 namespace mrpt_rpv::io
 {
@@ -24,6 +31,24 @@ void writeAtomically(
  * (e.g. disk full) is an OutputError. */
 void writeTextAtomically(
 	const std::string& path, const std::function<void(std::ostream&)>& write);
+
+/** writeAtomically() of bytes made in memory (an encoded picture, a gzip
+ * block). Use it instead of a library's own file writer when that writer may
+ * not report a failed write (cv::imwrite and MRPT's gzip streams do not
+ * report a full disk): here every byte is checked, a failure is an
+ * OutputError. */
+void writeBytesAtomically(const std::string& path, const std::vector<uint8_t>& bytes);
+
+/** writeAtomically() of `bytes` gzip-compressed, as MRPT's
+ * CFileGZOutputStream writes them (.gridmap.gz, .3Dscene): the file is read
+ * back and compared before the rename, since MRPT's gzip stream does not
+ * report a failed write (a full disk is an OutputError here). */
+void writeGzipAtomically(const std::string& path, const std::vector<uint8_t>& bytes);
+
+/** writeBytesAtomically() of an MRPT image, encoded in memory in the format
+ * of the extension of `path` (.png, .pgm, .bmp, .jpg), as
+ * CImage::saveToFile() writes it -- which does not report a full disk. */
+void writeImageAtomically(const std::string& path, const mrpt::img::CImage& img);
 
 /** Creates the folder of `path` if needed (like mkdir -p) and checks that a
  * file can be created in it. Throws OutputError naming the folder and the
