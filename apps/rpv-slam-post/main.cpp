@@ -10,6 +10,8 @@
 #include <mrpt_rpv/version.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <set>
@@ -23,6 +25,28 @@ using namespace rpv_slam_post;
 namespace
 {
 const char* kTool = "rpv-slam-post";
+
+std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};  // the first SIGINT / SIGTERM received
+extern "C" void onStopSignal(int sig)
+{
+	int none = 0;
+	g_signal.compare_exchange_strong(none, sig);
+	g_interrupted = true;
+}
+
+/** SIGINT or SIGTERM once: the vectorization stops and the outputs of the
+ * map being processed are written with its best result so far; the same
+ * signal again: the default action (exit at once). As rpv-convert. */
+void installStopSignals()
+{
+	struct sigaction sa = {};
+	sa.sa_handler = onStopSignal;
+	sa.sa_flags = SA_RESETHAND;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, nullptr);
+	sigaction(SIGTERM, &sa, nullptr);
+}
 
 const char* kEpilogue = R"(
 INPUTS (several per call)
@@ -50,7 +74,9 @@ CONFIG (--config, one INI)
 
 EXIT CODES
    0 ok, 1 failure (e.g. an output folder that cannot be written),
-   2 usage error or bad input (missing, corrupt or empty input): nothing written.
+   2 usage error or bad input (missing, corrupt or empty input): nothing written,
+   130 interrupted by SIGINT (Ctrl-C), 143 by SIGTERM: the map being processed
+   is written with the best result so far, the maps after it are not.
 )";
 
 struct Cli
@@ -127,11 +153,12 @@ int run(const Cli& cli)
 	}
 	for (const auto& k : all)
 		for (const auto& f : outputsOf(cli.out_dir, k.name)) io::prepareOutputFolder(f);
-	for (size_t i = 0; i < all.size(); i++)
+	size_t done = 0;
+	for (size_t i = 0; i < all.size() && !g_interrupted; i++, done++)
 	{
 		const auto& k = all[i];
 		io::ProgressPrinter progress(std::cerr, io::ProgressPrinter::styleFor(STDERR_FILENO, cli.quiet),
-			"[" + std::to_string(i + 1) + "/" + std::to_string(all.size()) + "] " + k.name);
+			"[" + std::to_string(i + 1) + "/" + std::to_string(all.size()) + "] " + k.name, &g_interrupted);
 		const Outcome o = process(k, c, cli.out_dir, std::ref(progress));
 		progress.finish();
 		if (cli.quiet) continue;
@@ -140,7 +167,11 @@ int run(const Cli& cli)
 				  << o.result.summary() << "\n";
 		for (const auto& w : o.written) std::cerr << "  wrote " << w << "\n";
 	}
-	return rpv_apps::kOk;
+	if (!g_interrupted) return rpv_apps::kOk;
+	const int sig = g_signal.load() ? g_signal.load() : SIGINT;
+	std::cerr << kTool << ": interrupted (" << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "): outputs written for "
+			  << done << " of " << all.size() << " maps (the last with its best result so far)\n";
+	return 128 + sig;
 }
 }  // namespace
 
@@ -148,6 +179,7 @@ int main(int argc, char** argv)
 {
 	Cli cli;
 	if (const int code = parseCli(argc, argv, cli); code >= 0) return code;
+	installStopSignals();
 	try
 	{
 		return run(cli);
