@@ -149,13 +149,13 @@ const std::vector<KeyDef>& keyDefs()
 		def("mix_rectify", &Options::mix_rectify, "enhanced: probability of turning a line square to a neighbour"),
 		def("tile_size", &Options::tile_size, "enhanced: tile side, cells"),
 		def("tile_margin", &Options::tile_margin, "enhanced: tile overlap, cells"),
-		def("tile_population", &Options::tile_population, "enhanced: Programs per tile"),
+		def("tile_population", &Options::tile_population, "enhanced: Programs per tile; (tile_population + tile_selection) x tile cells <= 1e8"),
 		def("tile_selection", &Options::tile_selection, "enhanced: Programs selected per tile generation"),
 		def("tile_generations", &Options::tile_generations, "enhanced: base generations per tile"),
 		def("tile_stagnation", &Options::tile_stagnation, "enhanced: tile stops after this many stale generations"),
 		def("threads", &Options::threads, "worker threads (0 = all cores)"),
 		def("seed", &Options::seed, "random seed (same seed = same result)"),
-		def("population_size", &Options::population_size, "Programs in the population (paper: 50)"),
+		def("population_size", &Options::population_size, "Programs in the population (paper: 50); (population_size + selection_size) x init_max_lines <= 1e6"),
 		def("selection_size", &Options::selection_size, "Programs selected per generation"),
 		def("p_add", &Options::p_add, "probability of random line addition"),
 		def("p_delete", &Options::p_delete, "probability of random line deletion"),
@@ -250,6 +250,11 @@ void Options::validate() const
 	require(finite(hill_range) && hill_range > 0, "hill_range", "must be > 0 cells");
 	require(init_min_lines >= 0, "init_min_lines", "must be >= 0");
 	require(init_max_lines >= init_min_lines && init_max_lines <= 100000, "init_max_lines", "must be in [init_min_lines, 100000]");
+	// Memory of the first generation (40 bytes a line), checked before any allocation.
+	const double start_lines = (double(population_size) + double(selection_size)) * double(init_max_lines);
+	require(start_lines <= double(kMaxStartLines), "population_size",
+		"(population_size + selection_size) x init_max_lines = " + format(start_lines) +
+			" lines would not fit in memory (at most " + format(kMaxStartLines) + ")");
 	require(finite(fitness_threshold), "fitness_threshold", "must be finite");
 	require(max_generations >= 0, "max_generations", "must be >= 0");
 	require(finite(max_seconds) && max_seconds >= 0, "max_seconds", "must be >= 0");

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 namespace mrpt_rpv
 {
@@ -19,6 +21,21 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0)
 {
 	return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/** Enhanced mode: a worker holds tile_population + tile_selection States
+ * with a few numbers per cell of its tile: refuse what cannot fit before
+ * allocating it (std::invalid_argument naming the key). */
+void checkTileMemory(const mrpt::maps::COccupancyGridMap2D& grid, const Options& o)
+{
+	const auto side = uint64_t(o.tile_size) + 2 * uint64_t(o.tile_margin);
+	const uint64_t cells = std::min<uint64_t>(side, grid.getSizeX()) * std::min<uint64_t>(side, grid.getSizeY());
+	const uint64_t states = uint64_t(o.tile_population + o.tile_selection) * cells;
+	if (states > uint64_t(kMaxTileCellStates))
+		throw std::invalid_argument("tile_population: (tile_population + tile_selection) x " + std::to_string(cells) +
+									" cells of a tile = " + std::to_string(states) +
+									" cell states would not fit in memory (at most " +
+									std::to_string(kMaxTileCellStates) + "; lower tile_population or tile_size)");
 }
 
 double fractionDone(const Options& o, int64_t gen, double t)
@@ -35,7 +52,11 @@ Result vectorize(
 	const ProgressCallback& progress)
 {
 	options.validate();
-	if (options.mode == Mode::Enhanced) return vectorizeEnhanced(grid, options, progress);
+	if (options.mode == Mode::Enhanced)
+	{
+		checkTileMemory(grid, options);
+		return vectorizeEnhanced(grid, options, progress);
+	}
 	const auto t0 = Clock::now();
 	Result r;
 	r.frame = GridFrame::FromGrid(grid);

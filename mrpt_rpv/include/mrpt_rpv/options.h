@@ -31,6 +31,13 @@ std::string toString(Mode m);
  * otherwise. */
 Mode modeFromString(const std::string& s);
 
+/** Paper and weighted modes: most lines the first generation may hold,
+ * (population_size + selection_size) * init_max_lines (40 bytes a line). */
+constexpr long long kMaxStartLines = 1000000;
+/** Enhanced mode: most per-cell states a worker may hold, (tile_population +
+ * tile_selection) * cells of a tile (about 16 bytes each). */
+constexpr long long kMaxTileCellStates = 100000000;
+
 /** All options of vectorize(). Every field is an INI key of section [RPV]
  * with the same name; the defaults below are those of a default-constructed
  * object. Call validate() (vectorize() does) to get a std::invalid_argument
@@ -120,7 +127,10 @@ struct Options : public mrpt::config::CLoadableOptions
 	int tile_size = 96;
 	/** Overlap: each tile also sees this many cells around it. */
 	int tile_margin = 12;
-	/** Programs per tile population, and selected per generation. */
+	/** Programs per tile population, and selected per generation. Memory
+	 * limit (checked by vectorize(), it depends on the grid): (tile_population
+	 * + tile_selection) * (cells of a tile with its margins, clipped to the
+	 * grid) <= kMaxTileCellStates. */
 	int tile_population = 6;
 	int tile_selection = 4;
 	/** Generations per tile: tile_generations + (wall cells of the tile) /
@@ -134,7 +144,9 @@ struct Options : public mrpt::config::CLoadableOptions
 	// --- the evolutionary algorithm (paper, sections 4-5) -------------------
 	/** Seed of the random generator: same seed + options = same result. */
 	uint64_t seed = 1;
-	/** Number of Programs in the population (the paper's 50). */
+	/** Number of Programs in the population (the paper's 50). Memory limit
+	 * (validate()): (population_size + selection_size) * init_max_lines <=
+	 * kMaxStartLines. */
 	int population_size = 50;
 	/** Programs chosen by roulette selection per generation. */
 	int selection_size = 10;
