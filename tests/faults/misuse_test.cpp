@@ -466,3 +466,132 @@ TEST(MisuseOptions, HugeFiniteValuesAreRejectedOrHarmless)
 	std::cerr << "1e300 / -1e300 in " << doubleKeys().size() << " keys x 3 modes: " << rejected << " rejected, " << ran
 			  << " ran\n";
 }
+
+TEST(MisuseOptions, ExtremeValidValuesRunCleanly)
+{
+	// Every option at the ends of its valid range, and every operator mix
+	// reduced to one operator: a run in each mode that ends with finite
+	// segments inside the grid.
+	const auto g = lMap(24, 18);
+	struct Case
+	{
+		std::string what;
+		std::function<void(Options&)> set;
+	};
+	std::vector<Case> cases = {
+		{"occupied_threshold 1e-9", [](Options& o) { o.occupied_threshold = 1e-9; }},
+		{"occupied_threshold 1", [](Options& o) { o.occupied_threshold = 1; }},
+		{"line_thickness 100", [](Options& o) { o.line_thickness = 100; o.max_generations = 3; }},
+		{"unknown_band 0.999", [](Options& o) { o.unknown_band = 0.999; o.confident_level = 1; }},
+		{"unknown_band 0", [](Options& o) { o.unknown_band = 0; o.confident_level = 1e-9; }},
+		{"unknown_draw_weight 0", [](Options& o) { o.unknown_draw_weight = 0; }},
+		{"line_cost 0", [](Options& o) { o.line_cost = 0; }},
+		{"line_cost 1000", [](Options& o) { o.line_cost = 1000; }},
+		{"cover 0..1e-9", [](Options& o) { o.cover_inner = 0; o.cover_outer = 1e-9; }},
+		{"cover 49..50", [](Options& o) { o.cover_inner = 49; o.cover_outer = 50; }},
+		{"precision 0..1e-9", [](Options& o) { o.precision_inner = 0; o.precision_outer = 1e-9; }},
+		{"precision 49..50", [](Options& o) { o.precision_inner = 49; o.precision_outer = 50; }},
+		{"precision_weight 0", [](Options& o) { o.precision_weight = 0; }},
+		{"unknown_line_weight 0", [](Options& o) { o.unknown_line_weight = 0; }},
+		{"evidence_floor 0", [](Options& o) { o.evidence_floor = 0; }},
+		{"gap_cells 1000", [](Options& o) { o.gap_cells = 1000; }},
+		{"gap_cells 0", [](Options& o) { o.gap_cells = 0; }},
+		{"merge_angle_deg 45, snap 100, rectify 45", [](Options& o) { o.merge_angle_deg = 45; o.snap_cells = 100; o.rectify_angle_deg = 45; }},
+		{"merge_angle_deg 0, snap 0, rectify 0", [](Options& o) { o.merge_angle_deg = 0; o.snap_cells = 0; o.rectify_angle_deg = 0; }},
+		{"tile_size 8, margin 0", [](Options& o) { o.tile_size = 8; o.tile_margin = 0; }},
+		{"tile_size 8, margin 8", [](Options& o) { o.tile_size = 8; o.tile_margin = 8; }},
+		{"tile_size 100000", [](Options& o) { o.tile_size = 100000; }},
+		{"tile_population 2, selection 1", [](Options& o) { o.tile_population = 2; o.tile_selection = 1; }},
+		{"tile_selection 10000", [](Options& o) { o.tile_selection = 10000; o.tile_generations = 0; }},
+		{"tile_generations 0, stagnation 0", [](Options& o) { o.tile_generations = 0; o.tile_stagnation = 0; }},
+		{"threads 1024", [](Options& o) { o.threads = 1024; }},
+		{"population 2, selection 1", [](Options& o) { o.population_size = 2; o.selection_size = 1; }},
+		{"selection 1000 > population", [](Options& o) { o.selection_size = 1000; o.max_generations = 5; }},
+		{"empty initial Programs", [](Options& o) { o.init_min_lines = 0; o.init_max_lines = 0; }},
+		{"hill_k 1, hill_range 1e-300", [](Options& o) { o.hill_k = 1; o.hill_range = 1e-300; }},
+		{"hill_range 1e6", [](Options& o) { o.hill_range = 1e6; }},
+		{"trace_max_points 2", [](Options& o) { o.trace_max_points = 2; }},
+		{"fitness_threshold -1e300", [](Options& o) { o.fitness_threshold = -1e300; }},
+		{"line_penalty 0", [](Options& o) { o.line_penalty = 0; }},
+	};
+	double Options::*const paper_ops[] = {&Options::p_add, &Options::p_delete, &Options::p_concat, &Options::p_hill};
+	for (auto op : paper_ops)
+		for (bool empty : {false, true})
+			cases.push_back({"one paper operator" + std::string(empty ? ", empty Programs" : ""), [op, empty](Options& o) {
+								 o.p_add = o.p_delete = o.p_concat = o.p_hill = 0;
+								 o.*op = 1;
+								 if (empty) o.init_min_lines = o.init_max_lines = 0;
+							 }});
+	double Options::*const mix_ops[] = {&Options::mix_add, &Options::mix_delete, &Options::mix_concat, &Options::mix_hill,
+		&Options::mix_propose, &Options::mix_merge, &Options::mix_split, &Options::mix_snap, &Options::mix_polish,
+		&Options::mix_rectify};
+	for (size_t k = 0; k < std::size(mix_ops); k++)
+		cases.push_back({"one enhanced operator #" + std::to_string(k), [op = mix_ops[k]](Options& o) {
+							 o.mix_add = o.mix_delete = o.mix_concat = o.mix_hill = o.mix_propose = o.mix_merge =
+								 o.mix_split = o.mix_snap = o.mix_polish = o.mix_rectify = 0;
+							 o.*op = 1;
+						 }});
+	for (const auto& c : cases)
+		for (Mode m : kModes)
+		{
+			Options o = quick(m);
+			o.max_generations = 30;
+			o.tile_generations = 8;
+			c.set(o);
+			const std::string what = c.what + " (" + name(m) + ")";
+			ASSERT_NO_THROW(o.validate()) << what;
+			Result r;
+			ASSERT_NO_THROW(r = vectorize(g, o)) << what;
+			expectSane(r, g, what);
+		}
+}
+
+// --- a progress callback that throws ------------------------------------------------
+
+namespace
+{
+/** How a vectorize() call whose progress callback throws ends, run in a
+ * child process: "propagated" (the caller catches the callback's exception),
+ * or how the child died. */
+std::string throwingCallbackOutcome(Mode m)
+{
+	const auto g = lMap(200, 150);  // several tiles in enhanced mode
+	Options o = quick(m);
+	o.tile_size = 32;
+	o.tile_generations = 100000;  // still running at the first callback
+	o.threads = 2;
+	const pid_t pid = fork();
+	if (pid == 0)
+	{
+		int code = 1;
+		try
+		{
+			vectorize(g, o, [](const Progress&) -> bool { throw std::runtime_error("stop from the callback"); });
+		}
+		catch (const std::runtime_error& e)
+		{
+			code = std::string(e.what()) == "stop from the callback" ? 0 : 2;
+		}
+		_exit(code);
+	}
+	int status = 0;
+	waitpid(pid, &status, 0);
+	if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+	return WEXITSTATUS(status) == 0 ? "propagated" : "exit " + std::to_string(WEXITSTATUS(status));
+}
+}  // namespace
+
+TEST(MisuseCallback, AnExceptionFromTheProgressCallbackReachesTheCaller)
+{
+	for (Mode m : {Mode::Paper, Mode::Weighted}) EXPECT_EQ(throwingCallbackOutcome(m), "propagated") << name(m);
+}
+
+// Bug in mrpt_rpv/src/enhanced.cpp (vectorizeEnhanced): the callback runs on
+// the caller's thread while the tile workers run; an exception from it unwinds
+// past the joinable std::threads of `pool`, so std::terminate() aborts the
+// process (SIGABRT) instead of the exception reaching the caller. Disabled
+// until enhanced.cpp stops the workers and joins them before rethrowing.
+TEST(MisuseCallback, DISABLED_AnExceptionFromTheProgressCallbackReachesTheCallerInEnhancedMode)
+{
+	EXPECT_EQ(throwingCallbackOutcome(Mode::Enhanced), "propagated");
+}
