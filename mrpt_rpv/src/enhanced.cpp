@@ -398,9 +398,23 @@ Result vectorizeEnhanced(
 	std::condition_variable wake;  // a tile finished: report at once
 	double improvement = 0;	 // sum over finished tiles of (best - empty) fitness
 	double empty_total = 0;
-	auto worker = [&]() {
-		for (size_t k; (k = next.fetch_add(1)) < tiles.size();)
+	// Largest tiles first (by wall cells; the work grows with them), so that
+	// no core is left idle at the end waiting for one big tile. A tile's
+	// seed is its index, so the order changes nothing in the result.
+	std::vector<size_t> order(tiles.size());
+	{
+		std::vector<size_t> work(tiles.size());
+		for (size_t k = 0; k < tiles.size(); k++)
 		{
+			order[k] = k;
+			work[k] = map.cellsIn(tiles[k].ext).size();
+		}
+		std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return work[a] > work[b]; });
+	}
+	auto worker = [&]() {
+		for (size_t i; (i = next.fetch_add(1)) < tiles.size();)
+		{
+			const size_t k = order[i];
 			const Tile& t = tiles[k];
 			const CoverageProblem problem(map, map.cellsIn(t.ext), cp);
 			OperatorContext oc;
