@@ -291,7 +291,8 @@ int run(const Cli& cli)
 	const auto jobs = io::planJobs(inputs, {cli.outputs, cli.plot, cli.out_dir, cli.out_dir.empty() ? std::vector<std::string>{} : splitList(cli.formats)});
 	const auto maps = loadAll(jobs, lo);
 	for (const auto& o : io::allOutputs(jobs)) io::prepareOutputFolder(o);
-	for (size_t i = 0; i < jobs.size() && !g_interrupted; i++)
+	size_t done = 0;  // maps whose outputs were written
+	for (size_t i = 0; i < jobs.size() && !g_interrupted; i++, done++)
 	{
 		io::ProgressPrinter progress(std::cerr, io::ProgressPrinter::styleFor(STDERR_FILENO, cli.quiet), io::mapName(jobs[i].input), &g_interrupted);
 		const auto out = io::convert(maps[i], jobs[i], opts, frame, std::ref(progress), std::string(kTool) + " " + MRPT_RPV_VERSION_STRING);
@@ -299,8 +300,11 @@ int run(const Cli& cli)
 		report(maps[i], out, cli);
 	}
 	if (!g_interrupted) return kOk;
-	std::cerr << kTool << ": interrupted (" << (g_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT")
-			  << "): the best result so far was written\n";
+	std::cerr << kTool << ": interrupted (" << (g_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT") << "): "
+			  << (done == 0 ? std::string("before the first map, nothing written")
+							: "outputs written for " + std::to_string(done) + " of " + std::to_string(jobs.size()) +
+								  " maps, the last with the best result so far")
+			  << "\n";
 	return interruptedExitCode();
 }
 }  // namespace

@@ -362,6 +362,23 @@ TEST(Signals, SigtermWritesEveryFormatCompleteAndExits143)
 	EXPECT_EQ(strayFiles(d / "o", kAllConvertOutputs, false), std::vector<std::string>{});
 }
 
+TEST(Signals, SigintWithSeveralMapsWritesTheInterruptedOneAndSkipsTheRest)
+{
+	TempDir d;
+	Child c(kConvert, {"--config", longRunIni(d), map("raw_exhibition.yaml"), map("lse_arena.yaml"), "-o",
+						  d / "o/{name}.csv", "-o", d / "o/{name}.json"});
+	ASSERT_TRUE(c.waitFor("generation", 30)) << c.output();
+	c.signal(SIGINT);
+	const Exit e = c.wait();
+	EXPECT_FALSE(e.signalled) << e.describe();
+	EXPECT_EQ(e.code, 130) << c.output();
+	EXPECT_TRUE(has(c.output(), "interrupted (SIGINT): outputs written for 1 of 2 maps")) << c.output();
+	EXPECT_EQ(nlohmann::json::parse(readFile(d / "o/raw_exhibition.json"))["run"]["stop_reason"], "cancelled");
+	EXPECT_FALSE(mrpt_rpv::io::readSegments(d / "o/raw_exhibition.csv").segments.empty());
+	EXPECT_EQ(strayFiles(d / "o", {"raw_exhibition.csv", "raw_exhibition.json"}, false), std::vector<std::string>{})
+		<< "the second map was processed";
+}
+
 TEST(Signals, SigintStopsTheEnhancedModesTiles)
 {
 	TempDir d;
