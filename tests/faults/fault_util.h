@@ -44,15 +44,25 @@ struct Exit
 /** An app started with `args`; stdout and stderr go to one pipe read by this
  * object. With `fsize_limit` >= 0 the child runs under setrlimit(RLIMIT_FSIZE)
  * with SIGXFSZ ignored: a write past the limit fails with EFBIG, as on a full
- * disk, without root. Killed (SIGKILL) if still running at destruction. */
+ * disk, without root. With `preload`, that shared library is preloaded
+ * (LD_PRELOAD). Killed (SIGKILL) if still running at destruction. */
 class Child
 {
    public:
-	Child(const std::string& exe, const std::vector<std::string>& args, long long fsize_limit = -1)
+	Child(const std::string& exe, const std::vector<std::string>& args, long long fsize_limit = -1,
+		const std::string& preload = "")
 	{
 		std::vector<char*> argv{const_cast<char*>(exe.c_str())};
 		for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
 		argv.push_back(nullptr);
+		// The environment, plus LD_PRELOAD (allowed before a sanitizer's runtime).
+		std::vector<std::string> env_text;
+		for (char** e = environ; *e; e++) env_text.push_back(*e);
+		if (!preload.empty())
+			env_text.insert(env_text.end(), {"LD_PRELOAD=" + preload, "ASAN_OPTIONS=verify_asan_link_order=0"});
+		std::vector<char*> envp;
+		for (auto& e : env_text) envp.push_back(e.data());
+		envp.push_back(nullptr);
 		int p[2];
 		if (pipe(p) != 0) throw std::runtime_error("pipe failed");
 		m_pid = fork();
@@ -69,7 +79,7 @@ class Child
 			const int in = open("/dev/null", O_RDONLY);
 			dup2(in, 0), dup2(p[1], 1), dup2(p[1], 2);
 			close(p[0]), close(p[1]);
-			execv(exe.c_str(), argv.data());
+			execve(exe.c_str(), argv.data(), envp.data());
 			_exit(127);
 		}
 		close(p[1]);
@@ -157,9 +167,9 @@ class Child
 
 /** Runs an app to its end. */
 inline Exit run(const std::string& exe, const std::vector<std::string>& args, std::string* output = nullptr,
-	long long fsize_limit = -1)
+	long long fsize_limit = -1, const std::string& preload = "")
 {
-	Child c(exe, args, fsize_limit);
+	Child c(exe, args, fsize_limit, preload);
 	const Exit e = c.wait();
 	if (output) *output = c.output();
 	return e;

@@ -165,6 +165,21 @@ TEST(DiskFull, RpvConvertAllFormatsAtOnce)
 	EXPECT_EQ(strayFiles(dir, all, false), std::vector<std::string>{});
 }
 
+TEST(DiskFull, AFailedFlushToDiskIsExitOneAndKeepsThePreviousFile)
+{
+	// fsync() fails (EIO: the data could not be written back, e.g. a failing
+	// or full network volume): the output must not replace the previous one.
+	TempDir d;
+	writePrevious(d / "o", {"x.csv", "x.json"});
+	std::string out;
+	const Exit e = run(kConvert, convertArgs(d / "o", {"x.csv", "x.json"}), &out, -1, RPV_FSYNC_EIO);
+	EXPECT_FALSE(e.signalled) << e.describe();
+	EXPECT_EQ(e.code, 1) << out;
+	EXPECT_TRUE(has(out, "x.csv: cannot flush to disk")) << out;
+	for (const auto& n : {"x.csv", "x.json"}) EXPECT_EQ(readFile(d / ("o/" + std::string(n))), previousVersion(n)) << n;
+	EXPECT_EQ(strayFiles(d / "o", {"x.csv", "x.json"}, false), std::vector<std::string>{});
+}
+
 namespace
 {
 /** rpv-slam-post's outputs for an input named "m" (see its README). */

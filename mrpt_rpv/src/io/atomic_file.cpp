@@ -57,12 +57,18 @@ std::string createTempNextTo(const std::string& path)
 	return buf.data();
 }
 
-void syncToDisk(const std::string& file)
+/** fsync() of the temporary file: an error there (EIO, ENOSPC, EDQUOT: data
+ * the kernel could not write back) is an OutputError for `path`; file
+ * systems that cannot sync (EINVAL, ENOTSUP) are not an error. */
+void syncToDisk(const std::string& file, const std::string& path)
 {
 	const int fd = open(file.c_str(), O_RDONLY);
-	if (fd < 0) return;
-	fsync(fd);
+	if (fd < 0) throw OutputError(path, "cannot reopen the temporary file to flush it: " + errnoText());
+	const int rc = fsync(fd);
+	const int err = errno;
 	close(fd);
+	if (rc != 0 && err != EINVAL && err != ENOTSUP)
+		throw OutputError(path, "cannot flush to disk (disk full or failing?): " + std::string(std::strerror(err)));
 }
 
 void checkNotEmptyName(const std::string& path)
@@ -81,7 +87,7 @@ void writeAtomically(
 	try
 	{
 		write(tmp);
-		syncToDisk(tmp);
+		syncToDisk(tmp, path);
 		if (std::rename(tmp.c_str(), path.c_str()) != 0)
 			throw OutputError(path, "cannot rename the temporary file: " + errnoText());
 	}
