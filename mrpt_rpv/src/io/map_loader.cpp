@@ -180,6 +180,13 @@ class GridmapBytes
 				m_data.resize(old);
 				throw InputError(m_path, std::string("corrupt compressed data (") + e.what() + ")");
 			}
+			// CFileGZInputStream::Read() returns gzread()'s -1 (corrupt
+			// compressed data) cast to size_t.
+			if (got > chunk)
+			{
+				m_data.resize(old);
+				throw InputError(m_path, "corrupt compressed data (gzip stream error)");
+			}
 			m_data.resize(old + got);
 			if (got == 0) m_eof = true;
 		}
