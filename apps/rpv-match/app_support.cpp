@@ -92,12 +92,11 @@ void loadConfig(
 		io::loadOptionsFile(path, *rpv, &w);
 		(void)w;  // no [RPV] section is fine: the apps' configs are shared
 	}
-	mrpt::config::CConfigFile ini(path);
 	std::vector<std::string> sections;
-	ini.getAllSections(sections);
-	auto has = [&](const char* s) { return std::find(sections.begin(), sections.end(), s) != sections.end(); };
 	try
 	{
+		mrpt::config::CConfigFile ini(path);
+		ini.getAllSections(sections);
 		if (match) match->loadFromConfigFile(ini, "MATCH");
 		if (merge)
 		{
@@ -111,6 +110,14 @@ void loadConfig(
 	{
 		throw InputError(path, e.what());
 	}
+	catch (const std::exception& e)
+	{
+		// MRPT's syntax errors (e.g. an unclosed "$env{"): std::runtime_error.
+		std::string why = e.what();
+		why.erase(std::min(why.find('\n'), why.size()));
+		throw InputError(path, why);
+	}
+	auto has = [&](const char* s) { return std::find(sections.begin(), sections.end(), s) != sections.end(); };
 	if (warnings && !has("RPV") && !has("MATCH") && !has("MERGE"))
 		warnings->push_back(path + ": no [RPV], [MATCH] or [MERGE] section: defaults used");
 }

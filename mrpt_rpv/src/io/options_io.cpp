@@ -3,6 +3,7 @@
 #include <mrpt_rpv/io/options_io.h>
 #include "text_util.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -36,16 +37,25 @@ void loadOptionsFile(const std::string& path, Options& o, std::vector<std::strin
 	if (!in) throw InputError(path, "cannot be read");
 	std::stringstream text;
 	text << in.rdbuf();
-	mrpt::config::CConfigFileMemory ini(text.str());
-	if (!ini.sectionExists(kOptionsSection) && warnings)
-		warnings->push_back(path + ": no [" + std::string(kOptionsSection) + "] section, using the defaults");
 	try
 	{
+		mrpt::config::CConfigFileMemory ini(text.str());
+		if (!ini.sectionExists(kOptionsSection) && warnings)
+			warnings->push_back(path + ": no [" + std::string(kOptionsSection) + "] section, using the defaults");
 		o.loadFromConfigFile(ini, kOptionsSection);
 	}
 	catch (const std::invalid_argument& e)
 	{
 		throw InputError(path, "[" + std::string(kOptionsSection) + "] " + e.what());
+	}
+	catch (const std::exception& e)
+	{
+		// MRPT's own syntax errors, e.g. an unclosed "$env{" or "$eval{",
+		// are std::runtime_errors (thrown while parsing the text or reading
+		// a key).
+		std::string why = e.what();
+		why.erase(std::min(why.find('\n'), why.size()));
+		throw InputError(path, "[" + std::string(kOptionsSection) + "] " + why);
 	}
 }
 
