@@ -19,10 +19,19 @@
 #include <mrpt_rpv/vectorize.h>
 #include <mrpt_rpv/version.h>
 
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <functional>
+#include <thread>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -166,9 +175,89 @@ KeyframeSource keyframeSourceOf(const std::string& path)
 	throw InputError(path, "unknown input kind (expected .simplemap, .simplemap.gz, .rawlog or .rawlog.gz)");
 }
 
+namespace
+{
+/** Resident memory of process `pid`, bytes (0 if unknown). */
+uint64_t residentBytes(pid_t pid)
+{
+	std::ifstream f("/proc/" + std::to_string(pid) + "/statm");
+	uint64_t size = 0, resident = 0;
+	f >> size >> resident;
+	return resident * uint64_t(sysconf(_SC_PAGESIZE));
+}
+
+/** MRPT's deserializers trust the lengths in a file: a corrupt length makes
+ * them allocate and fill up to 4 GiB per string or vector before they notice
+ * that the file ends (found by fuzzing), and a corrupt object may crash
+ * them. So `read` runs first in a child process, killed if it needs more
+ * than `max_bytes` of memory or `max_seconds`. Returns why the file must not be read
+ * in-process, or "" (read it: the child succeeded or threw, and the
+ * in-process read then throws the same error with its message). A
+ * sanitizer or libFuzzer report in the child (e.g. libFuzzer's
+ * -malloc_limit_mb) ends it with another exit code: the file is rejected. */
+std::string probeInChild(const std::function<void()>& read, uint64_t max_bytes, double max_seconds)
+{
+	const auto start = std::chrono::steady_clock::now();
+	const uint64_t base = residentBytes(getpid());
+	const pid_t pid = fork();
+	if (pid < 0) return "";	 // cannot fork: read in-process, unprotected
+	if (pid == 0)
+	{
+		prctl(PR_SET_PDEATHSIG, SIGKILL);  // dies with its parent
+		int code = 0;
+		try
+		{
+			read();
+		}
+		catch (...)
+		{
+			code = 3;
+		}
+		_exit(code);
+	}
+	for (int ms = 1;; ms = std::min(2 * ms, 10))
+	{
+		int status = 0;
+		const pid_t r = waitpid(pid, &status, WNOHANG);
+		if (r == pid)
+		{
+			if (WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 3)) return "";
+			if (WIFSIGNALED(status))
+				return "corrupt MRPT data (reading it crashes MRPT: signal " + std::to_string(WTERMSIG(status)) + ")";
+			return "corrupt MRPT data (reading it fails: exit code " + std::to_string(WEXITSTATUS(status)) + ")";
+		}
+		if (r < 0) return "";  // not our child any more (SIGCHLD ignored?)
+		const bool too_big = residentBytes(pid) > base + max_bytes;
+		if (too_big || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > max_seconds)
+		{
+			kill(pid, SIGKILL);
+			waitpid(pid, &status, 0);
+			return "corrupt MRPT data: reading it takes more than " +
+				   (too_big ? std::to_string(max_bytes >> 20) + " MiB of memory"
+							: std::to_string(int(max_seconds)) + " s") +
+				   " (a corrupt length?)";
+		}
+		std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+	}
+}
+}  // namespace
+
 mrpt::maps::CSimpleMap loadSimpleMap(const std::string& path)
 {
 	if (!mrpt::system::fileExists(path)) throw InputError(path, "no such file");
+	// 64 bytes of memory per byte of (compressed) file and 1 s per MiB are
+	// far more than any real simplemap needs (MRPT reads tens of MiB/s).
+	std::error_code ec;
+	const uint64_t file_bytes = std::filesystem::file_size(path, ec);
+	const uint64_t max_bytes = std::max<uint64_t>(uint64_t(256) << 20, 64 * (ec ? 0 : file_bytes));
+	const double max_seconds = 5.0 + double(ec ? 0 : file_bytes) / double(1 << 20);
+	const std::string unsafe = probeInChild(
+		[&] {
+			mrpt::maps::CSimpleMap probe;
+			if (!probe.loadFromFile(path)) throw std::runtime_error("");
+		},
+		max_bytes, max_seconds);
+	if (!unsafe.empty()) throw InputError(path, "not a readable MRPT simplemap (CSimpleMap): " + unsafe);
 	mrpt::maps::CSimpleMap sm;
 	bool ok = false;
 	try
