@@ -19,6 +19,9 @@ using nlohmann::json;
 
 double roundNano(double v)
 {
+	// Beyond 1e15 a double has no nanometres to round (and v * 1e9 would
+	// overflow to inf for |v| > 1.8e299, which the readers then reject).
+	if (!(std::abs(v) < 1e15)) return v;
 	const double r = std::round(v * 1e9) / 1e9;
 	return r == 0 ? 0.0 : r;  // no "-0"
 }
