@@ -6,6 +6,8 @@ option(RPV_BUILD_APPS "Build the command-line apps (rpv-convert, ...)" ON)
 option(RPV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RPV_BUILD_BENCH "Build the benchmarks (Google Benchmark, quality bench)" OFF)
 option(RPV_WERROR "Treat compiler warnings as errors" OFF)
+# Sanitizer build (share/scripts/sanitize.sh): e.g. address,undefined or thread.
+set(RPV_SANITIZE "" CACHE STRING "Sanitizers for every target: -fsanitize=<this> (empty: none)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -22,6 +24,14 @@ function(rpv_set_warnings target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
 endfunction()
+
+if(RPV_SANITIZE)
+  add_compile_options(-fsanitize=${RPV_SANITIZE} -fno-omit-frame-pointer)
+  if(RPV_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+  add_link_options(-fsanitize=${RPV_SANITIZE})
+endif()
 
 find_package(mrpt-maps 2.5 REQUIRED)
 find_package(mrpt-slam 2.5 REQUIRED)
