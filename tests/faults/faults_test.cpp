@@ -453,41 +453,50 @@ TEST(Signals, RpvSlamPostSavesTheBestResultOnSigint)
 
 // --- kill -9 during writing ------------------------------------------------------
 
-TEST(Kill9, EveryOutputIsAbsentPreviousOrComplete)
+namespace
 {
-	// A big map with large outputs, killed at random moments of its writing
-	// phase (from just before the first output is renamed to the end).
+/** Runs `exe` with `args(dir)` `runs` times, killed (SIGKILL) at random
+ * moments of its writing phase: from the moment its first output (`first`)
+ * has been renamed into place, within the time an undisturbed run takes from
+ * there to its end. Half of the runs replace previous versions of the
+ * `names`. Every output must be absent, previous or complete; only hidden
+ * temporary files may remain. */
+void killDuringWriting(const std::string& exe, const std::function<std::vector<std::string>(const std::string&)>& args,
+	const std::vector<std::string>& names, const std::string& first, int runs, unsigned seed)
+{
 	TempDir d;
-	const auto& names = kBigOutputs;
 	double first_output = 0, total = 0;
 	{
-		Child calib(kConvert, bigArgs(d / "ref"));
-		while (!fs::exists(d / "ref/x.csv") && kill(calib.pid(), 0) == 0) std::this_thread::yield();
+		Child calib(exe, args(d / "ref"));
+		while (!fs::exists(d / ("ref/" + first)) && kill(calib.pid(), 0) == 0) std::this_thread::yield();
 		first_output = calib.seconds();
 		ASSERT_EQ(calib.wait().code, 0) << calib.output();
 		total = calib.seconds();
 	}
-	std::mt19937 rng(9);
+	std::mt19937 rng(seed);
 	int complete = 0, previous = 0, absent = 0, temps = 0;
-	const int kRuns = 6;
-	for (int i = 0; i < kRuns; i++)
+	for (int i = 0; i < runs; i++)
 	{
-		// Half of the runs replace a previous complete version.
 		const std::string dir = d / ("run" + std::to_string(i)), prev = i % 2 ? "previous" : "";
 		fs::create_directories(dir);
 		if (i % 2)
 			for (const auto& n : names) writeFile(dir + "/" + n, previousVersion(n));
-		// The last run is killed at the calibration run's end: some output
-		// must then be seen complete, or the kills came too early to test.
-		const double delay = i + 1 == kRuns ? total
-											: std::uniform_real_distribution<double>(first_output - 0.05, total)(rng);
+		const double window = total - first_output;
+		const double delay = i + 1 == runs ? window : std::uniform_real_distribution<double>(0, window)(rng);
 		{
-			Child c(kConvert, bigArgs(dir));
+			Child c(exe, args(dir));
+			// Anchored on the run's own progress: its first output in place.
+			const std::string f = dir + "/" + first;
+			const uintmax_t old_size = prev.empty() ? uintmax_t(-1) : previousVersion(first).size();
+			std::error_code ec;
+			while (kill(c.pid(), 0) == 0 && c.seconds() < 60 &&
+				   !(fs::exists(f, ec) && fs::file_size(f, ec) != old_size && !ec))
+				std::this_thread::yield();
 			std::this_thread::sleep_for(std::chrono::duration<double>(delay));
 			c.signal(SIGKILL);
 			c.wait();
 		}
-		const std::string what = "killed after " + std::to_string(delay) + " s of " + std::to_string(total);
+		const std::string what = "killed " + std::to_string(delay) + " s after " + first + " was written";
 		for (const auto& n : names)
 		{
 			const std::string p = dir + "/" + n;
@@ -504,8 +513,25 @@ TEST(Kill9, EveryOutputIsAbsentPreviousOrComplete)
 		temps += int(strayFiles(dir, names, false).size());
 		fs::remove_all(dir);
 	}
-	std::cerr << kRuns << " runs killed between " << first_output << " s and " << total << " s: outputs complete "
+	std::cerr << runs << " runs killed within " << total - first_output << " s after " << first << ": outputs complete "
 			  << complete << ", previous " << previous << ", absent " << absent << "; hidden temporary files left "
 			  << temps << "\n";
 	EXPECT_GT(complete, 0) << "no kill came late enough to see a complete output";
+}
+}  // namespace
+
+TEST(Kill9, RpvConvertOutputsAreAbsentPreviousOrComplete)
+{
+	// A big map (930k cells) with large outputs.
+	killDuringWriting(kConvert, bigArgs, kBigOutputs, "x.csv", 6, 9);
+}
+
+TEST(Kill9, RpvSlamPostOutputsAreAbsentPreviousOrComplete)
+{
+	// Its own writers: the gridmap, the PGM, the SVG and the report rewritten
+	// inside their temporary files.
+	TempDir d;
+	slamArgs(d, d / "unused");
+	killDuringWriting(kSlamPost, [&](const std::string& dir) { return slamArgs(d, dir); }, kSlamOutputs,
+		"m.gridmap.gz", 3, 11);
 }
