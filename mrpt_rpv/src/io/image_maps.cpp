@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 
@@ -380,6 +381,22 @@ mrpt::math::TPose2D readOrigin(const std::string& path, const Yaml& root)
 
 constexpr uintmax_t kMaxYamlBytes = 1 << 20;
 
+/** YAML text must be UTF-8; libfyaml 0.8 (under MRPT's yaml) loops forever
+ * on some invalid bytes, e.g. "%x:\xff\n" (a directive; found by fuzzing). */
+bool isUtf8(const std::string& s)
+{
+	for (size_t i = 0; i < s.size();)
+	{
+		const auto c = static_cast<unsigned char>(s[i]);
+		const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+		if (n == 0 || i + n > s.size() || (n == 2 && c < 0xc2)) return false;
+		for (size_t k = 1; k < n; k++)
+			if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return false;
+		i += n;
+	}
+	return true;
+}
+
 Yaml parseYamlFile(const std::string& path)
 {
 	std::error_code ec;
@@ -389,6 +406,9 @@ Yaml parseYamlFile(const std::string& path)
 	if (fs::file_size(path, ec) > kMaxYamlBytes)
 		throw InputError(path, "is " + std::to_string(fs::file_size(path, ec)) +
 								   " bytes: too large for a ROS map_server YAML (at most " + std::to_string(kMaxYamlBytes) + ")");
+	std::ifstream in(path, std::ios::binary);
+	const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+	if (!isUtf8(text)) throw InputError(path, "not a valid YAML file (not UTF-8 text)");
 	Yaml root;
 	try
 	{
