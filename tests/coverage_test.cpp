@@ -125,10 +125,14 @@ TEST(Coverage, TermsMatchTheirDefinition)
 	EXPECT_DOUBLE_EQ(on.uncovered, 0.0);
 	EXPECT_NEAR(on.off_walls, 0.0, 1e-12);
 	EXPECT_DOUBLE_EQ(on.fitness, cp.line_cost);
-	// 2.5 cells off: inside the ramp (2 .. 3), half of each cell's weight.
-	const auto off = prob.evaluate(Program{{rpv_test::line(5, 12.5, 34, 12.5)}});
+	// Mid-ramp (cover_inner .. cover_outer): half of each cell's weight.
+	const double mid = 10 + 0.5 * (o.cover_inner + o.cover_outer);
+	const auto off = prob.evaluate(Program{{rpv_test::line(5, mid, 34, mid)}});
 	EXPECT_NEAR(off.uncovered, 30.0 * 0.5, 1e-5);
-	EXPECT_DOUBLE_EQ(prob.evaluate(Program{{rpv_test::line(5, 12, 34, 12)}}).uncovered, 0.0);
+	const double inner = 10 + o.cover_inner;
+	EXPECT_DOUBLE_EQ(prob.evaluate(Program{{rpv_test::line(5, inner, 34, inner)}}).uncovered, 0.0);
+	const double outer = 10 + o.cover_outer + 0.01;
+	EXPECT_NEAR(prob.evaluate(Program{{rpv_test::line(5, outer, 34, outer)}}).uncovered, 30.0, 1e-5);
 	// A line through free space far away costs its length times mu.
 	const auto far = prob.evaluate(Program{{rpv_test::line(5, 25, 25, 25)}});
 	EXPECT_NEAR(far.off_walls, cp.precision_weight * 20.0, 1e-3);

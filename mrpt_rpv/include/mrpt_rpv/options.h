@@ -74,13 +74,17 @@ struct Options : public mrpt::config::CLoadableOptions
 	/** Cost of one line, in metres of wall: a line must explain more wall
 	 * (cells of full-weight evidence times the resolution) than this to pay
 	 * for itself. Larger = fewer, longer segments; smaller = more detail
-	 * (pillars, clutter). 0.15 m = 3 cells at 0.05 m/cell. */
-	double line_cost = 0.15;
+	 * (pillars, clutter). 0.18 m = 3.6 cells at 0.05 m/cell. */
+	double line_cost = 0.18;
 	/** A wall cell within cover_inner cells of a line is explained; beyond
-	 * cover_outer it is not; linear in between. One line explains a wall of
-	 * up to 2 cover_inner + 1 cells thickness (or a double wall). */
-	double cover_inner = 2.0;
-	double cover_outer = 3.0;
+	 * cover_outer it is not; linear in between. The defaults centre the ramp
+	 * on 2 cells, the tolerance of DESIGN.md's recall: a cell counts as half
+	 * explained where the judge's recall stops counting it (a ramp of 2..3
+	 * let lines sit a cell off-centre on thick walls and lost recall, most at
+	 * fine resolutions). One line explains a wall of up to about 2 cover_inner
+	 * + 1 cells thickness. */
+	double cover_inner = 1.5;
+	double cover_outer = 2.5;
 	/** Weight of line length drawn away from the walls, per cell of length. */
 	double precision_weight = 3.0;
 	/** A point of a line within precision_inner cells of a wall cell costs
