@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <thread>
 
@@ -411,8 +412,23 @@ Result vectorizeEnhanced(
 		}
 		std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return work[a] > work[b]; });
 	}
+	// An exception in a worker (e.g. std::bad_alloc) or in the progress
+	// callback stops every tile; the first one is rethrown to the caller
+	// after the threads are joined.
+	std::exception_ptr failure;	 // read after the join
+	std::mutex failure_mutex;
+	std::atomic<bool> failed{false};
+	auto fail = [&](std::exception_ptr e) {
+		{
+			std::lock_guard<std::mutex> lock(failure_mutex);
+			if (!failure) failure = e;
+		}
+		failed = true;
+		stop = true;
+	};
 	auto worker = [&]() {
 		for (size_t i; (i = next.fetch_add(1)) < tiles.size();)
+		try
 		{
 			const size_t k = order[i];
 			const Tile& t = tiles[k];
@@ -431,6 +447,15 @@ Result vectorizeEnhanced(
 				std::lock_guard<std::mutex> lock(mutex);
 				improvement += outcomes[k].best.fitness - outcomes[k].initial_fitness;
 			}
+			{
+				std::lock_guard<std::mutex> lock(wake_mutex);
+				done.fetch_add(1);
+			}
+			wake.notify_all();
+		}
+		catch (...)
+		{
+			fail(std::current_exception());
 			{
 				std::lock_guard<std::mutex> lock(wake_mutex);
 				done.fetch_add(1);
@@ -475,10 +500,18 @@ Result vectorizeEnhanced(
 			trace.record({p.generation, p.elapsed_s, p.best_fitness, p.best_fitness});
 			last_traced = p.generation;
 		}
-		if (progress && !cancelled && !progress(p)) cancelled = stop = true;
+		try
+		{
+			if (progress && !cancelled && !failed && !progress(p)) cancelled = stop = true;
+		}
+		catch (...)
+		{
+			fail(std::current_exception());
+		}
 		if (o.max_seconds > 0 && p.elapsed_s >= o.max_seconds) stop = true;
 	}
 	for (auto& th : pool) th.join();
+	if (failure) std::rethrow_exception(failure);
 
 	Program all;
 	for (const auto& tl : tile_lines) all.lines.insert(all.lines.end(), tl.begin(), tl.end());

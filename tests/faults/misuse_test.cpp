@@ -586,12 +586,10 @@ TEST(MisuseCallback, AnExceptionFromTheProgressCallbackReachesTheCaller)
 	for (Mode m : {Mode::Paper, Mode::Weighted}) EXPECT_EQ(throwingCallbackOutcome(m), "propagated") << name(m);
 }
 
-// Bug in mrpt_rpv/src/enhanced.cpp (vectorizeEnhanced): the callback runs on
-// the caller's thread while the tile workers run; an exception from it unwinds
-// past the joinable std::threads of `pool`, so std::terminate() aborts the
-// process (SIGABRT) instead of the exception reaching the caller. Disabled
-// until enhanced.cpp stops the workers and joins them before rethrowing.
-TEST(MisuseCallback, DISABLED_AnExceptionFromTheProgressCallbackReachesTheCallerInEnhancedMode)
+// The callback runs on the caller's thread while the tile workers run: an
+// exception from it used to unwind past the joinable std::threads (SIGABRT).
+// Now the workers are stopped and joined, then the exception is rethrown.
+TEST(MisuseCallback, AnExceptionFromTheProgressCallbackReachesTheCallerInEnhancedMode)
 {
 	EXPECT_EQ(throwingCallbackOutcome(Mode::Enhanced), "propagated");
 }
