@@ -76,12 +76,11 @@ std::vector<size_t> tightSupport(const EnhancedContext& ctx, const State& s, siz
 // Drops the lines that explain no cell: the fitness only improves.
 State prune(const EnhancedContext& ctx, State s)
 {
-	std::vector<int> count(s.program.size(), 0);
-	for (int32_t n : s.nearest)
-		if (n >= 0) count[size_t(n)]++;
+	// A line's support (the cells it is nearest to) is a range of the
+	// State's support lists: empty ranges are the lines to drop.
 	std::vector<size_t> dead;
-	for (size_t i = 0; i < count.size(); i++)
-		if (count[i] == 0) dead.push_back(i);
+	for (size_t i = 0; i < s.program.size(); i++)
+		if (s.support_start[i + 1] == s.support_start[i]) dead.push_back(i);
 	if (dead.empty()) return s;
 	return ctx.problem.edit(s, dead, {});
 }
@@ -217,24 +216,57 @@ std::optional<Line> growLine(const EnhancedContext& ctx, size_t seed, std::vecto
 		for (int k = 0; k < K; k++) a[size_t(k)] = {std::cos(M_PI * k / K), std::sin(M_PI * k / K)};
 		return a;
 	}();
+	// score[k] = weight of the neighbours within 0.8 cells of the line
+	// through the seed along dirs[k]. Per cell only the directions around
+	// its own bearing can pass (a contiguous range, walked outwards from the
+	// nearest direction with the exact test): the same sums, in the same
+	// order, as testing all K directions, for a fraction of the work.
+	std::array<double, K> score{};
+	for (size_t c : nb)
+	{
+		const double du = cells[c].u - s.u, dv = cells[c].v - s.v;
+		const double r2 = du * du + dv * dv;
+		if (r2 > R * R) continue;
+		const double w = cells[c].w;
+		auto passes = [&](int k) {
+			const Dir& d = dirs[size_t(k)];
+			return std::abs(-du * d.v + dv * d.u) <= 0.8;
+		};
+		if (r2 <= 0.85 * 0.85)	// (nearly) every direction passes: test them all
+		{
+			for (int k = 0; k < K; k++)
+				if (passes(k)) score[size_t(k)] += w;
+			continue;
+		}
+		double bearing = std::atan2(dv, du);  // (-pi, pi] -> [0, pi)
+		if (bearing < 0) bearing += M_PI;
+		const int kc = int(std::lround(bearing * K / M_PI)) % K;
+		// The nearest direction fails: all the others are farther off.
+		if (!passes(kc)) continue;
+		score[size_t(kc)] += w;
+		// Beyond 0.85 cells at most asin(0.8 / 0.85) = 70 deg either side pass,
+		// so the two walks never meet.
+		for (int step = 1; step < K / 2; step++)
+		{
+			const int k = (kc + step) % K;
+			if (!passes(k)) break;
+			score[size_t(k)] += w;
+		}
+		for (int step = 1; step < K / 2; step++)
+		{
+			const int k = (kc - step + K) % K;
+			if (!passes(k)) break;
+			score[size_t(k)] += w;
+		}
+	}
 	double best_score = -1;
 	Dir best{1, 0};
 	for (int k = 0; k < K; k++)
-	{
-		const Dir d = dirs[size_t(k)];
-		double score = 0;
-		for (size_t c : nb)
+		if (score[size_t(k)] > best_score)
 		{
-			const double du = cells[c].u - s.u, dv = cells[c].v - s.v;
-			if (du * du + dv * dv > R * R) continue;
-			if (std::abs(-du * d.v + dv * d.u) <= 0.8) score += cells[c].w;
+			best_score = score[size_t(k)];
+			best = dirs[size_t(k)];
 		}
-		if (score > best_score)
-		{
-			best_score = score;
-			best = d;
-		}
-	}
 	std::optional<Line> fit = fitSegment(gather(cells, walkWall(ctx, {s.u, s.v}, best, ctx.fit.band, ctx.fit.gap)), kTrim);
 	if (!fit) return std::nullopt;
 	// Once more along the fitted line, from its middle.
