@@ -41,7 +41,9 @@ echo "sanitize: $kind build took $((built - start)) s"
 
 # Reports go to stderr (ctest --output-on-failure shows them); the first
 # error ends the process with a failure.
-export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:suppressions=$supp/asan.supp"
+# verify_asan_link_order=0: the fault tests LD_PRELOAD a small shim
+# (tests/faults/fsync_eio.cpp) into the sanitized apps, ahead of libasan.
+export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:verify_asan_link_order=0:suppressions=$supp/asan.supp"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
