@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,9 @@ struct Target
 	const char* name;
 	Harness run;
 };
+/** GoogleTest prints a Target by its name (stable test names in ctest). */
+inline void PrintTo(const Target& t, std::ostream* os) { *os << t.name; }
+
 /** Every target, by the name of its folder in corpus/ and regressions/. */
 const std::vector<Target>& targets();
 
