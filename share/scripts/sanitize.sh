@@ -57,7 +57,11 @@ if [ "$kind" = tsan ]; then
 		sed 's/.*(//' | sort -u | paste -sd'|')
 	filter=(-R "Thread|^([A-Za-z0-9_]+/)?($suites)\\.")
 fi
-# Sanitized code runs 2-10x slower: a longer timeout than the normal suite's.
+# Sanitized code runs 2-10x slower: a longer default timeout than the normal
+# suite's, and 5x the TIMEOUT of tests that set their own (e.g. the apps'
+# 120 s; ctest reads them from the generated files, patched here only; a
+# value above 300 s is taken as patched already).
+find "$build/tests" -name '*.cmake' -exec perl -pi -e 's/\bTIMEOUT (\d+)/"TIMEOUT " . ($1 <= 300 ? $1 * 5 : $1)/ge' {} +
 set +e
 nice ctest --test-dir "$build" --output-on-failure -j"$ctest_jobs" --timeout "${SAN_TIMEOUT:-900}" "${filter[@]}" "$@"
 rc=$?
