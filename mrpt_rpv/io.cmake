@@ -5,6 +5,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(mrpt_rpv_io
+  src/io/app_run.cpp
   src/io/atomic_file.cpp
   src/io/convert.cpp
   src/io/dxf.cpp

@@ -2,6 +2,7 @@
 // over mrpt_rpv::io: parse arguments, load, convert, report, exit code.
 #include <mrpt/3rdparty/tclap/CmdLine.h>
 #include <mrpt/version.h>
+#include <mrpt_rpv/io/app_run.h>
 #include <mrpt_rpv/io/atomic_file.h>
 #include <mrpt_rpv/io/convert.h>
 #include <mrpt_rpv/io/errors.h>
@@ -10,10 +11,8 @@
 #include <mrpt_rpv/version.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <charconv>
 #include <filesystem>
-#include <csignal>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -22,33 +21,8 @@ namespace io = mrpt_rpv::io;
 
 namespace
 {
-constexpr int kOk = 0, kFailure = 1, kBadInput = 2;
+constexpr int kOk = 0, kBadInput = 2;  // 1 (failure): io::runReportingErrors()
 const char* kTool = "rpv-convert";
-
-std::atomic<bool> g_interrupted{false};
-std::atomic<int> g_signal{0};  // the first SIGINT / SIGTERM received
-extern "C" void onStopSignal(int sig)
-{
-	int none = 0;
-	g_signal.compare_exchange_strong(none, sig);
-	g_interrupted = true;
-}
-
-/** SIGINT (Ctrl-C) or SIGTERM (kill, systemd, docker stop) once: stop the
- * evolution and write the best so far; the same signal again: the default
- * action (SA_RESETHAND), i.e. exit at once. */
-void installStopSignals()
-{
-	struct sigaction sa = {};
-	sa.sa_handler = onStopSignal;
-	sa.sa_flags = SA_RESETHAND;
-	sigemptyset(&sa.sa_mask);
-	sigaction(SIGINT, &sa, nullptr);
-	sigaction(SIGTERM, &sa, nullptr);
-}
-
-/** 128 + the signal: 130 for SIGINT, 143 for SIGTERM (the shell's codes). */
-int interruptedExitCode() { return 128 + (g_signal.load() ? g_signal.load() : SIGINT); }
 
 const char* kEpilogue = R"(
 INPUTS (detected by content and extension)
@@ -292,20 +266,20 @@ int run(const Cli& cli)
 	const auto maps = loadAll(jobs, lo);
 	for (const auto& o : io::allOutputs(jobs)) io::prepareOutputFolder(o);
 	size_t done = 0;  // maps whose outputs were written
-	for (size_t i = 0; i < jobs.size() && !g_interrupted; i++, done++)
+	for (size_t i = 0; i < jobs.size() && !io::stopRequested(); i++, done++)
 	{
-		io::ProgressPrinter progress(std::cerr, io::ProgressPrinter::styleFor(STDERR_FILENO, cli.quiet), io::mapName(jobs[i].input), &g_interrupted);
+		io::ProgressPrinter progress(std::cerr, io::ProgressPrinter::styleFor(STDERR_FILENO, cli.quiet), io::mapName(jobs[i].input), &io::stopRequested());
 		const auto out = io::convert(maps[i], jobs[i], opts, frame, std::ref(progress), std::string(kTool) + " " + MRPT_RPV_VERSION_STRING);
 		progress.finish();
 		report(maps[i], out, cli);
 	}
-	if (!g_interrupted) return kOk;
-	std::cerr << kTool << ": interrupted (" << (g_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT") << "): "
+	if (!io::stopRequested()) return kOk;
+	std::cerr << kTool << ": interrupted (" << io::stopSignalName() << "): "
 			  << (done == 0 ? std::string("before the first map, nothing written")
 							: "outputs written for " + std::to_string(done) + " of " + std::to_string(jobs.size()) +
 								  " maps, the last with the best result so far")
 			  << "\n";
-	return interruptedExitCode();
+	return io::interruptedExitCode();
 }
 }  // namespace
 
@@ -313,24 +287,6 @@ int main(int argc, char** argv)
 {
 	Cli cli;
 	if (const int code = parseCli(argc, argv, cli); code >= 0) return code;
-	installStopSignals();
-	try
-	{
-		return run(cli);
-	}
-	catch (const io::InputError& e)
-	{
-		std::cerr << kTool << ": " << e.what() << "\n";
-		return kBadInput;
-	}
-	catch (const std::invalid_argument& e)
-	{
-		std::cerr << kTool << ": " << e.what() << "\n";
-		return kBadInput;
-	}
-	catch (const std::exception& e)
-	{
-		std::cerr << kTool << ": " << e.what() << "\n";
-		return kFailure;
-	}
+	io::installStopSignals();
+	return io::runReportingErrors(kTool, [&] { return run(cli); });
 }

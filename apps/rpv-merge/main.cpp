@@ -3,6 +3,7 @@
 // overlay picture and a JSON report. A thin shell over
 // mrpt_rpv::alignSegmentMaps / mergeSegmentMaps.
 #include <mrpt/core/bits_math.h>
+#include <mrpt_rpv/io/app_run.h>
 #include <mrpt_rpv/io/atomic_file.h>
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/options_io.h>
@@ -226,23 +227,5 @@ int main(int argc, char** argv)
 {
 	Cli cli;
 	if (const int code = parseCli(argc, argv, cli); code >= 0) return code;
-	try
-	{
-		return run(cli);
-	}
-	catch (const io::InputError& e)
-	{
-		std::cerr << kTool << ": " << e.what() << "\n";
-		return kBadInput;
-	}
-	catch (const std::invalid_argument& e)
-	{
-		std::cerr << kTool << ": " << e.what() << "\n";
-		return kBadInput;
-	}
-	catch (const std::exception& e)
-	{
-		std::cerr << kTool << ": " << e.what() << "\n";
-		return kFailure;
-	}
+	return io::runReportingErrors(kTool, [&] { return run(cli); });
 }

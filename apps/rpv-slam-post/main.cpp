@@ -3,6 +3,7 @@
 // vector map, the keyframe path, a picture and a report out. A thin shell
 // over slam_post.h.
 #include <mrpt/system/filesystem.h>
+#include <mrpt_rpv/io/app_run.h>
 #include <mrpt_rpv/io/atomic_file.h>
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/options_io.h>
@@ -10,8 +11,6 @@
 #include <mrpt_rpv/version.h>
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <set>
@@ -26,27 +25,6 @@ namespace
 {
 const char* kTool = "rpv-slam-post";
 
-std::atomic<bool> g_interrupted{false};
-std::atomic<int> g_signal{0};  // the first SIGINT / SIGTERM received
-extern "C" void onStopSignal(int sig)
-{
-	int none = 0;
-	g_signal.compare_exchange_strong(none, sig);
-	g_interrupted = true;
-}
-
-/** SIGINT or SIGTERM once: the vectorization stops and the outputs of the
- * map being processed are written with its best result so far; the same
- * signal again: the default action (exit at once). As rpv-convert. */
-void installStopSignals()
-{
-	struct sigaction sa = {};
-	sa.sa_handler = onStopSignal;
-	sa.sa_flags = SA_RESETHAND;
-	sigemptyset(&sa.sa_mask);
-	sigaction(SIGINT, &sa, nullptr);
-	sigaction(SIGTERM, &sa, nullptr);
-}
 
 const char* kEpilogue = R"(
 INPUTS (several per call)
@@ -154,11 +132,11 @@ int run(const Cli& cli)
 	for (const auto& k : all)
 		for (const auto& f : outputsOf(cli.out_dir, k.name)) io::prepareOutputFolder(f);
 	size_t done = 0;
-	for (size_t i = 0; i < all.size() && !g_interrupted; i++, done++)
+	for (size_t i = 0; i < all.size() && !io::stopRequested(); i++, done++)
 	{
 		const auto& k = all[i];
 		io::ProgressPrinter progress(std::cerr, io::ProgressPrinter::styleFor(STDERR_FILENO, cli.quiet),
-			"[" + std::to_string(i + 1) + "/" + std::to_string(all.size()) + "] " + k.name, &g_interrupted);
+			"[" + std::to_string(i + 1) + "/" + std::to_string(all.size()) + "] " + k.name, &io::stopRequested());
 		const Outcome o = process(k, c, cli.out_dir, std::ref(progress));
 		progress.finish();
 		if (cli.quiet) continue;
@@ -167,11 +145,10 @@ int run(const Cli& cli)
 				  << o.result.summary() << "\n";
 		for (const auto& w : o.written) std::cerr << "  wrote " << w << "\n";
 	}
-	if (!g_interrupted) return rpv_apps::kOk;
-	const int sig = g_signal.load() ? g_signal.load() : SIGINT;
-	std::cerr << kTool << ": interrupted (" << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "): outputs written for "
-			  << done << " of " << all.size() << " maps (the last with its best result so far)\n";
-	return 128 + sig;
+	if (!io::stopRequested()) return rpv_apps::kOk;
+	std::cerr << kTool << ": interrupted (" << io::stopSignalName() << "): outputs written for " << done << " of "
+			  << all.size() << " maps (the last with its best result so far)\n";
+	return io::interruptedExitCode();
 }
 }  // namespace
 
@@ -179,24 +156,6 @@ int main(int argc, char** argv)
 {
 	Cli cli;
 	if (const int code = parseCli(argc, argv, cli); code >= 0) return code;
-	installStopSignals();
-	try
-	{
-		return run(cli);
-	}
-	catch (const io::InputError& e)
-	{
-		std::cerr << kTool << ": " << e.what() << "\n";
-		return rpv_apps::kBadInput;
-	}
-	catch (const std::invalid_argument& e)
-	{
-		std::cerr << kTool << ": " << e.what() << "\n";
-		return rpv_apps::kBadInput;
-	}
-	catch (const std::exception& e)
-	{
-		std::cerr << kTool << ": " << e.what() << "\n";
-		return rpv_apps::kFailure;
-	}
+	io::installStopSignals();
+	return io::runReportingErrors(kTool, [&] { return run(cli); });
 }
