@@ -1,7 +1,7 @@
 // The [MATCH] options of the scan matcher: keys, strict loading, validation.
 #include <mrpt_rpv/matching.h>
 
-#include "matching_ini.h"
+#include "ini_util.h"
 
 namespace mrpt_rpv
 {

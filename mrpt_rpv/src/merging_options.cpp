@@ -1,7 +1,7 @@
 // The [MERGE] options of the map aligner: keys, strict loading, validation.
 #include <mrpt_rpv/merging.h>
 
-#include "matching_ini.h"
+#include "ini_util.h"
 
 namespace mrpt_rpv
 {

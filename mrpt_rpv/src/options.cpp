@@ -1,5 +1,6 @@
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt_rpv/options.h>
+#include "ini_util.h"
 
 #include <algorithm>
 #include <charconv>
@@ -31,55 +32,15 @@ Mode modeFromString(const std::string& s)
 
 namespace
 {
-[[noreturn]] void badValue(const std::string& key, const std::string& v, const char* what)
-{
-	throw std::invalid_argument(
-		key + ": '" + v + "' is not " + what);
-}
-
-// Strips a trailing INI comment ("; ...", "// ...", "# ...") and blanks.
-std::string cleanValue(std::string v)
-{
-	for (const char* c : {";", "//", "#"})
-	{
-		const auto pos = v.find(c);
-		if (pos != std::string::npos) v.erase(pos);
-	}
-	const auto b = v.find_first_not_of(" \t\r\n");
-	const auto e = v.find_last_not_of(" \t\r\n");
-	return b == std::string::npos ? std::string() : v.substr(b, e - b + 1);
-}
-
-template <typename T>
-T parseInteger(const std::string& key, const std::string& v)
-{
-	T out{};
-	const char* end = v.data() + v.size();
-	const auto [ptr, ec] = std::from_chars(v.data(), end, out);
-	if (ec != std::errc() || ptr != end || v.empty())
-		badValue(key, v, "an integer in range");
-	return out;
-}
-
-double parseDouble(const std::string& key, const std::string& v)
-{
-	double out = 0;
-	const char* end = v.data() + v.size();
-	const auto [ptr, ec] = std::from_chars(v.data(), end, out);
-	if (ec != std::errc() || ptr != end || v.empty() || !std::isfinite(out))
-		badValue(key, v, "a finite number");
-	return out;
-}
-
 template <typename T>
 void parseInto(T& field, const std::string& key, const std::string& v)
 {
 	if constexpr (std::is_same_v<T, double>)
-		field = parseDouble(key, v);
+		field = detail::parseIniDouble(key, v);
 	else if constexpr (std::is_same_v<T, Mode>)
 		field = modeFromString(v);
 	else
-		field = parseInteger<T>(key, v);
+		field = detail::parseIniInteger<T>(key, v);
 }
 
 template <typename T>
@@ -212,14 +173,14 @@ void Options::loadFromConfigFile(
 	for (const std::string& raw_key : present)
 	{
 		// Writers may pad key names (saveToConfigFile() does): trim them.
-		const std::string k = cleanValue(raw_key);
+		const std::string k = detail::cleanIniValue(raw_key);
 		const auto& defs = keyDefs();
 		const auto it = std::find_if(defs.begin(), defs.end(),
 			[&](const KeyDef& d) { return d.name == k; });
 		if (it == defs.end())
 			throw std::invalid_argument(
 				k + ": unknown key in section [" + section + "]");
-		it->set(*this, cleanValue(source.read_string(section, raw_key, "")));
+		it->set(*this, detail::cleanIniValue(source.read_string(section, raw_key, "")));
 	}
 }
 

@@ -1,5 +1,5 @@
-// Private: strict INI parsing of the matching and merging options (the same
-// rules as mrpt_rpv::Options: unknown key or unparsable value = error).
+// Private: strict INI parsing of the option structs (Options, MatchOptions,
+// MergeOptions): an unknown key or an unparsable value is an error.
 #pragma once
 
 #include <mrpt/config/CConfigFileBase.h>
