@@ -402,13 +402,17 @@ Result vectorizeEnhanced(
 	// Largest tiles first (by wall cells; the work grows with them), so that
 	// no core is left idle at the end waiting for one big tile. A tile's
 	// seed is its index, so the order changes nothing in the result.
+	// The same pass sums what the empty Program leaves unexplained: every
+	// wall cell of every tile.
 	std::vector<size_t> order(tiles.size());
 	{
 		std::vector<size_t> work(tiles.size());
 		for (size_t k = 0; k < tiles.size(); k++)
 		{
 			order[k] = k;
-			work[k] = map.cellsIn(tiles[k].ext).size();
+			const std::vector<EvidenceCell> cells = map.cellsIn(tiles[k].ext);
+			work[k] = cells.size();
+			for (const EvidenceCell& c : cells) empty_total += c.w;
 		}
 		std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return work[a] > work[b]; });
 	}
@@ -463,9 +467,6 @@ Result vectorizeEnhanced(
 			wake.notify_all();
 		}
 	};
-	// The empty Program leaves every wall cell of every tile unexplained.
-	for (const Tile& t : tiles)
-		for (const EvidenceCell& c : map.cellsIn(t.ext)) empty_total += c.w;
 	const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
 	const unsigned n_threads = std::min<unsigned>(o.threads > 0 ? unsigned(o.threads) : hw, unsigned(tiles.size()));
 	std::vector<std::thread> pool;
