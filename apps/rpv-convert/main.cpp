@@ -45,8 +45,17 @@ OUTPUTS (by the extension of each -o, repeatable)
    .3Dscene   MRPT scene (grid + CSetOfLines) for SceneViewer3D
    .json      report: input, options, quality, generations, time, trace,
               the structure (graph, doors, rooms with their neighbours)
+   .sdf .world      Gazebo world (SDFormat 1.6): ground plane, sun, one
+                    static box per straight wall (doors open) [EXPORT]
+   .building.yaml   OpenRMF traffic-editor building: vertices, walls, doors,
+                    floors (rooms), lanes, a measurement for the scale
+   .nav2.yaml       Nav2 Vector Object Server parameters: rooms, walls,
+                    doors, obstacles as polygons (nav2_kinds in [EXPORT])
+   .route.geojson   Nav2 Route Server graph: rooms and doors as nodes,
+                    edges through the doors (needs the structure stage)
    With --no-structure every format holds the segments only (LINEs,
-   LineStrings). The CSV is always the vectorizer's segments.
+   LineStrings, one box per segment). The CSV is always the vectorizer's
+   segments.
    In -o, --out-dir and --plot, {name} is the map's name.
    No output may be an input (a map, the image a YAML names, --config), and
    no two outputs may be one file.
@@ -86,7 +95,7 @@ struct Args
 	S out_dir{"", "out-dir", "Write DIR/{name}.EXT for every input map and every extension of --formats.", false, "", "DIR", cmd};
 	S formats{"", "formats", "Extensions written by --out-dir (default: csv,geojson,svg,json).", false, "csv,geojson,svg,json", "LIST", cmd};
 	S plot{"", "plot", "Plot best and mean fitness over generations (.svg or .png).", false, "", "FILE", cmd};
-	S config{"", "config", "INI file with the options in sections [RPV] and [STRUCTURE] (see --dump-config).", false, "", "FILE.ini", cmd};
+	S config{"", "config", "INI file with the options in sections [RPV], [STRUCTURE] and [EXPORT] (see --dump-config).", false, "", "FILE.ini", cmd};
 	S mode{"", "mode", "Override option mode: enhanced (default) | paper | weighted.", false, "", "MODE", cmd};
 	S seed{"", "seed", "Override option seed (same seed = same result).", false, "", "N", cmd};
 	S max_s{"", "max-seconds", "Override option max_seconds (0: no time limit).", false, "", "S", cmd};
@@ -189,6 +198,14 @@ mrpt_rpv::StructureOptions structureOptions(const Cli& cli)
 							 std::string("[STRUCTURE] ") + e.what());
 	}
 	return s;
+}
+
+/** Defaults <- [EXPORT] of --config, validated. Throws InputError. */
+io::ExportOptions exportOptions(const Cli& cli)
+{
+	io::ExportOptions e;
+	if (!cli.config.empty()) io::loadExportOptionsFile(cli.config, e);
+	return e;
 }
 
 std::vector<std::string> splitList(const std::string& s)
@@ -313,13 +330,15 @@ std::vector<io::ConvertJob> planAll(const Cli& cli, const io::LoadOptions& lo, s
 	auto jobs = io::planJobs(inputs, {cli.outputs, cli.plot, cli.out_dir, formats, others});
 	maps = loadAll(jobs, lo);
 	io::checkOutputs(io::allOutputs(jobs), imagesOf(maps));
+	io::checkStructureOutputs(io::allOutputs(jobs), cli.structure);
 	for (const auto& o : io::allOutputs(jobs)) io::prepareOutputFolder(o);
 	return jobs;
 }
 
 /** Converts map after map until done or stopped; how many were written. */
 size_t convertAll(const Cli& cli, const std::vector<io::ConvertJob>& jobs, const std::vector<io::LoadedMap>& maps,
-				  const mrpt_rpv::Options& opts, const mrpt_rpv::StructureOptions& sopts, io::OutputFrame frame)
+				  const mrpt_rpv::Options& opts, const mrpt_rpv::StructureOptions& sopts, const io::ExportOptions& eopts,
+				  io::OutputFrame frame)
 {
 	size_t done = 0;
 	for (size_t i = 0; i < jobs.size() && !rpv_apps::stopRequested(); i++, done++)
@@ -327,7 +346,7 @@ size_t convertAll(const Cli& cli, const std::vector<io::ConvertJob>& jobs, const
 		io::ProgressPrinter progress(std::cerr, io::ProgressPrinter::styleFor(STDERR_FILENO, cli.quiet),
 									 io::mapName(jobs[i].input), &rpv_apps::stopRequested());
 		const auto out = io::convert(maps[i], jobs[i], opts, frame, std::ref(progress),
-									 std::string(kTool) + " " + MRPT_RPV_VERSION_STRING, cli.structure ? &sopts : nullptr);
+									 std::string(kTool) + " " + MRPT_RPV_VERSION_STRING, cli.structure ? &sopts : nullptr, &eopts);
 		progress.finish();
 		report(maps[i], out, cli, opts);
 	}
@@ -348,16 +367,17 @@ int run(const Cli& cli)
 {
 	const mrpt_rpv::Options opts = effectiveOptions(cli);
 	const mrpt_rpv::StructureOptions sopts = structureOptions(cli);
+	const io::ExportOptions eopts = exportOptions(cli);
 	if (cli.dump_config)
 	{
-		std::cout << io::optionsIni(opts) << "\n" << io::structureOptionsIni(sopts);
+		std::cout << io::optionsIni(opts) << "\n" << io::structureOptionsIni(sopts) << "\n" << io::exportOptionsIni(eopts);
 		return kOk;
 	}
 	const io::LoadOptions lo = loadOptions(cli);
 	const io::OutputFrame frame = outputFrame(cli);
 	std::vector<io::LoadedMap> maps;
 	const auto jobs = planAll(cli, lo, maps);
-	const size_t done = convertAll(cli, jobs, maps, opts, sopts, frame);
+	const size_t done = convertAll(cli, jobs, maps, opts, sopts, eopts, frame);
 	return rpv_apps::stopRequested() ? interrupted(done, jobs.size()) : kOk;
 }
 }  // namespace

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <iostream>
 #include <set>
+#include <sstream>
 
 #include <mrpt_rpv/io/keyframes.h>
 #include <mrpt_rpv/io/overlay.h>
@@ -47,6 +48,9 @@ OUTPUTS (in OUTDIR, for each input NAME)
    NAME.png                 picture: grid, walls (red), path (blue)
    NAME.json                report: rpv-convert's (options, quality, run) plus
                             "slam_post" (input, keyframes, grid, path, picture)
+   NAME.EXT                 for every EXT of --formats (sdf, world,
+                            building.yaml, nav2.yaml, route.geojson, dxf,
+                            3Dscene): as rpv-convert writes it
 
 CONFIG (--config, one INI)
    [GRID]            resolution = 0.05 (metres per cell)
@@ -54,6 +58,7 @@ CONFIG (--config, one INI)
                      maxDistanceInsertion = 15, maxOccupancyUpdateCertainty = 0.65
    [RPV]             the vectorizer's options (see rpv-convert --dump-config)
    [STRUCTURE]       the structure stage's options (idem)
+   [EXPORT]          the SDF, OpenRMF and Nav2 writers' options (idem)
    Keys are checked (unknown, unparsable, out of range, given twice: errors);
    so is --icp-config. A grid of more than --max-cells cells (from the
    keyframes and maxDistanceInsertion) is rejected before it is allocated.
@@ -73,6 +78,7 @@ struct Cli
 	std::vector<std::string> inputs;
 	std::string out_dir, config, icp_config, resolution, max_seconds, max_cells;
 	bool quiet = false, accept_truncated = false, structure = true;
+	std::string formats;
 };
 
 /** The flags, as TCLAP parses them. */
@@ -83,12 +89,13 @@ struct Args
 					   "occupancy grids, vector maps, keyframe paths, pictures and reports.", ' ', rpv_apps::versionText()};
 	rpv_apps::CliOutput out{kTool, kEpilogue};
 	S out_dir{"o", "out-dir", "Output folder (created if needed).", true, "", "OUTDIR", cmd};
-	S config{"", "config", "INI with [GRID], [GRID_INSERTION] and [RPV] (see CONFIG).", false, "", "FILE.ini", cmd};
+	S config{"", "config", "INI with [GRID], [GRID_INSERTION], [RPV], [STRUCTURE] and [EXPORT] (see CONFIG).", false, "", "FILE.ini", cmd};
 	S icp{"", "icp-config", "Rawlogs: MRPT icp-slam INI ([MappingApplication], [ICP]); default: icp-slam_demo_classic.ini's values.", false, "", "FILE.ini", cmd};
 	S res{"", "resolution", "Override [GRID] resolution, metres per cell, in (0, 10].", false, "", "M", cmd};
 	S max_s{"", "max-seconds", "Override the vectorizer's max_seconds (>= 0; 0: no limit).", false, "", "S", cmd};
 	S max_cells{"", "max-cells", "Largest grid accepted, cells (width x height; default 100000000): keyframes whose grid would be larger (a fine resolution, a long maxDistanceInsertion) are bad input, rejected before the grid is allocated.", false, "", "N", cmd};
 	TCLAP::SwitchArg truncated{"", "accept-truncated", "Rawlogs: read a damaged or cut rawlog up to its last complete entry (and say how much was read) instead of rejecting it.", cmd, false};
+	S formats{"", "formats", "More outputs beside the standard set, by extension, comma separated: any of rpv-convert's, e.g. sdf,building.yaml,nav2.yaml,route.geojson,dxf,3Dscene.", false, "", "LIST", cmd};
 	TCLAP::SwitchArg no_structure{"", "no-structure", "Segments only: no wall graph, doors, rooms or free space in the outputs.", cmd, false};
 	TCLAP::SwitchArg verbose{"", "verbose", "On errors, also print MRPT's whole message (call stack).", cmd, false};
 	TCLAP::SwitchArg quiet{"q", "quiet", "No progress or summary on stderr (errors remain).", cmd, false};
@@ -103,7 +110,7 @@ int parseCli(int argc, char** argv, Cli& cli)
 	std::vector<std::string> names;
 	if (const int code = rpv_apps::parseCommandLine(a.cmd, a.out, argc, argv, names); code >= 0) return code;
 	cli = {names, a.out_dir.getValue(), a.config.getValue(), a.icp.getValue(), a.res.getValue(), a.max_s.getValue(),
-		a.max_cells.getValue(), a.quiet.getValue(), a.truncated.getValue(), !a.no_structure.getValue()};
+		a.max_cells.getValue(), a.quiet.getValue(), a.truncated.getValue(), !a.no_structure.getValue(), a.formats.getValue()};
 	rpv_apps::setVerbose(a.verbose.getValue());
 	return -1;
 }
@@ -123,6 +130,10 @@ void applyFlags(const Cli& cli, Config& c)
 	if (!cli.max_cells.empty()) c.max_cells = rpv_apps::parseMaxCells(cli.max_cells);
 	c.accept_truncated = cli.accept_truncated;
 	c.structure = cli.structure;
+	std::stringstream list(cli.formats);
+	for (std::string f; std::getline(list, f, ',');)
+		if (!f.empty()) c.extra_formats.push_back(f[0] == '.' ? f.substr(1) : f);
+	checkExtraFormats(c.extra_formats, c.structure);
 }
 
 void validateStructure(const mrpt_rpv::StructureOptions& s)
@@ -156,7 +167,7 @@ Config effectiveConfig(const Cli& cli)
 }
 
 /** No two inputs share a name, no output is an input (or a config). */
-void checkOutputs(const Cli& cli)
+void checkOutputs(const Cli& cli, const Config& c)
 {
 	if (cli.inputs.empty()) throw io::InputError(kTool, "no input (see --help)");
 	std::set<std::string> names;
@@ -166,7 +177,7 @@ void checkOutputs(const Cli& cli)
 		const std::string name = nameOf(in);
 		if (!names.insert(name).second)
 			throw io::InputError(in, "a second input named '" + name + "': its outputs would overwrite the first's");
-		for (const auto& f : outputsOf(cli.out_dir, name)) outputs.push_back(f);
+		for (const auto& f : outputsOf(cli.out_dir, name, c.extra_formats)) outputs.push_back(f);
 	}
 	for (const auto& f : {cli.config, cli.icp_config})
 		if (!f.empty()) inputs.push_back(f);
@@ -234,10 +245,10 @@ int interrupted(size_t done, size_t total)
 int run(const Cli& cli)
 {
 	const Config c = effectiveConfig(cli);
-	checkOutputs(cli);
+	checkOutputs(cli, c);
 	const std::vector<Keyframes> all = readAll(cli, c);
 	for (const auto& k : all)
-		for (const auto& f : outputsOf(cli.out_dir, k.name)) io::prepareOutputFolder(f);
+		for (const auto& f : outputsOf(cli.out_dir, k.name, c.extra_formats)) io::prepareOutputFolder(f);
 	const size_t done = processAll(cli, c, all);
 	return rpv_apps::stopRequested() ? interrupted(done, cli.inputs.size()) : rpv_apps::kOk;
 }

@@ -157,6 +157,7 @@ void loadConfig(const std::string& path, Config& c)
 	std::vector<std::string> warnings;
 	mrpt_rpv::io::loadOptionsFile(path, c.rpv, &warnings);
 	mrpt_rpv::io::loadStructureOptionsFile(path, c.structure_options);
+	mrpt_rpv::io::loadExportOptionsFile(path, c.export_options);
 	mrpt::config::CConfigFileMemory ini(text);
 	checkSection(ini, path, "GRID", gridRules());
 	checkSection(ini, path, "GRID_INSERTION", insertionRules());

@@ -121,12 +121,36 @@ mrpt::maps::COccupancyGridMap2D buildGrid(const mrpt::maps::CSimpleMap& sm, cons
 	return g;
 }
 
-std::vector<std::string> outputsOf(const std::string& out_dir, const std::string& name)
+namespace
+{
+const char* const kStandard[] = {".gridmap.gz", ".pgm", ".yaml", ".csv", ".geojson", ".svg", "_path.csv", ".png", ".json"};
+}
+
+std::vector<std::string> outputsOf(
+	const std::string& out_dir, const std::string& name, const std::vector<std::string>& extra_formats)
 {
 	std::vector<std::string> out;
-	for (const char* ext : {".gridmap.gz", ".pgm", ".yaml", ".csv", ".geojson", ".svg", "_path.csv", ".png", ".json"})
-		out.push_back(out_dir + "/" + name + ext);
+	for (const char* ext : kStandard) out.push_back(out_dir + "/" + name + ext);
+	for (const auto& ext : extra_formats) out.push_back(out_dir + "/" + name + "." + ext);
 	return out;
+}
+
+void checkExtraFormats(const std::vector<std::string>& extra_formats, bool structure)
+{
+	for (size_t i = 0; i < extra_formats.size(); i++)
+	{
+		const std::string& ext = extra_formats[i];
+		const std::string file = "NAME." + ext;
+		const io::OutputFormat f = io::outputFormatOf(file);  // InputError for an unknown extension
+		std::string low = "." + ext;
+		std::transform(low.begin(), low.end(), low.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+		for (const char* std_ext : kStandard)
+			if (low == std_ext) throw io::InputError("--formats", "'" + ext + "' is written anyway (the standard set)");
+		for (size_t j = 0; j < i; j++)
+			if (extra_formats[j] == ext) throw io::InputError("--formats", "'" + ext + "' is given twice");
+		if (!structure && io::needsStructure(f))
+			throw io::InputError("--formats", "'" + ext + "': a route graph needs the structure stage: drop --no-structure");
+	}
 }
 
 namespace
@@ -291,6 +315,7 @@ io::ExportData exportDataOf(const mrpt::maps::COccupancyGridMap2D& grid, const i
 	d.result = &out.result;
 	d.quality = mrpt_rpv::evaluateQuality(grid, out.result.segments);
 	if (out.structure) d.structure = &*out.structure, d.structure_options = &c.structure_options;
+	d.export_options = &c.export_options;
 	d.tool = std::string(kTool) + " " + MRPT_RPV_VERSION_STRING;
 	for (const auto& f : files) d.outputs.push_back(io::printablePath(f));
 	return d;
@@ -342,6 +367,7 @@ void writeAll(const Keyframes& kf, const Config& c, const mrpt::maps::COccupancy
 	writePathCsv(files[6], kf.map);
 	io::writeOverlay(files[7], overviewOf(grid, kf, out, path));
 	writeSlamReport(files[8], d, slamJson(kf, c, grid, out, out_dir));
+	for (size_t i = std::size(kStandard); i < files.size(); i++) io::writeOutput(files[i], d);
 }
 }  // namespace
 
@@ -362,7 +388,7 @@ Outcome process(const Keyframes& kf, const Config& c, const std::string& out_dir
 		out.structure = io::buildStructureAfter(grid, out.result, c.rpv, c.structure_options, t0, progress);
 		out.structure_ms = msSince(t1);
 	}
-	const auto files = outputsOf(out_dir, kf.name);
+	const auto files = outputsOf(out_dir, kf.name, c.extra_formats);
 	writeAll(kf, c, grid, out, files, out_dir);
 	out.written = files;
 	return out;

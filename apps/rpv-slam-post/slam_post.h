@@ -9,6 +9,7 @@
 
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/maps/CSimpleMap.h>
+#include <mrpt_rpv/io/export_options.h>
 #include <mrpt_rpv/io/map_loader.h>
 #include <mrpt_rpv/options.h>
 #include <mrpt_rpv/structure/structure.h>
@@ -39,6 +40,11 @@ struct Config
 	/** [STRUCTURE]; used unless `structure` is false (--no-structure). */
 	mrpt_rpv::StructureOptions structure_options;
 	bool structure = true;
+	/** [EXPORT]: the SDF, OpenRMF and Nav2 writers' options. */
+	mrpt_rpv::io::ExportOptions export_options;
+	/** --formats: extensions written beside the standard set (no dot), e.g.
+	 * "sdf", "building.yaml"; checked by checkExtraFormats(). */
+	std::vector<std::string> extra_formats;
 	/** "" = the built-in icp-slam configuration (MRPT's
 	 * icp-slam_demo_classic.ini values). */
 	std::string icp_config;
@@ -107,13 +113,20 @@ struct Outcome
 	std::vector<std::string> written;
 };
 
-/** The files of one map in out_dir. */
-std::vector<std::string> outputsOf(const std::string& out_dir, const std::string& name);
+/** The files of one map in out_dir: the standard set, then one per extra
+ * format (NAME.EXT). */
+std::vector<std::string> outputsOf(
+	const std::string& out_dir, const std::string& name, const std::vector<std::string>& extra_formats = {});
+
+/** Throws InputError for an extra format that is no output format of
+ * rpv-convert, one of the standard set's (written anyway), given twice, or
+ * that needs the structure stage when it is off. */
+void checkExtraFormats(const std::vector<std::string>& extra_formats, bool structure);
 
 /** Builds the grid, vectorizes it and writes every output of `kf` into
  * out_dir (atomically): NAME.gridmap.gz, NAME.yaml + NAME.pgm, NAME.csv,
  * NAME.geojson, NAME.svg (with the keyframe path), NAME_path.csv, NAME.png
- * and NAME.json. */
+ * and NAME.json, then the extra formats (io::writeOutput()). */
 Outcome process(
 	const Keyframes& kf, const Config& c, const std::string& out_dir,
 	const mrpt_rpv::ProgressCallback& progress = {});

@@ -1,6 +1,7 @@
 # The I/O library mrpt_rpv_io (alias mrpt_rpv::io): map loaders (MRPT
 # gridmaps, ROS map_server YAML, images), vector-map writers and readers
-# (CSV, GeoJSON, SVG, PNG, DXF, .3Dscene, JSON report, fitness plot), atomic
+# (CSV, GeoJSON, SVG, PNG, DXF, .3Dscene, JSON report, fitness plot; Gazebo
+# SDF worlds, OpenRMF buildings, Nav2 zones and route graphs), atomic
 # writes. The core library mrpt_rpv stays free of file I/O.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -12,6 +13,7 @@ rpv_add_subsystem(mrpt_rpv_io SOURCES
   src/convert.cpp
   src/dxf.cpp
   src/errors.cpp
+  src/export_options.cpp
   src/file_bytes.cpp
   src/file_checks.cpp
   src/frame.cpp
@@ -20,6 +22,7 @@ rpv_add_subsystem(mrpt_rpv_io SOURCES
   src/keyframes.cpp
   src/map_loader.cpp
   src/mrpt_objects.cpp
+  src/nav2.cpp
   src/options_io.cpp
   src/outputs.cpp
   src/overlay.cpp
@@ -27,7 +30,9 @@ rpv_add_subsystem(mrpt_rpv_io SOURCES
   src/plot.cpp
   src/progress_printer.cpp
   src/report.cpp
+  src/rmf_building.cpp
   src/scene.cpp
+  src/sdf_world.cpp
   src/segments_io.cpp
   src/structure_out.cpp
   src/yaml_scan.cpp
@@ -47,6 +52,8 @@ target_link_libraries(mrpt_rpv_io
 # consumers need not find it.
 target_include_directories(mrpt_rpv_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${ZLIB_INCLUDE_DIRS}
   $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
+# The strict INI helpers of the option structs (private to the libraries).
+target_include_directories(mrpt_rpv_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core/src)
 rpv_set_warnings(mrpt_rpv_io)
 
 install(TARGETS mrpt_rpv_io EXPORT mrpt_rpv-targets

@@ -23,6 +23,19 @@ foreach(t ${RPV_IO_TESTS})
   gtest_discover_tests(io_${t} TEST_PREFIX "io." DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The files of other tools, read back by the readers of those tools:
+# SDFormat (libsdformat-dev) and yaml-cpp (libyaml-cpp-dev), both installed
+# by share/scripts/setup.sh.
+find_package(sdformat12 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+add_executable(io_exports_test exports_test.cpp)
+target_link_libraries(io_exports_test PRIVATE mrpt_rpv::io nlohmann_json::nlohmann_json
+  sdformat12::sdformat12 yaml-cpp GTest::gtest_main Threads::Threads)
+target_include_directories(io_exports_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(io_exports_test PRIVATE RPV_SHARE_DIR="${PROJECT_SOURCE_DIR}/share")
+rpv_set_warnings(io_exports_test)
+gtest_discover_tests(io_exports_test TEST_PREFIX "io." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 # find_package(mrpt_rpv) from the build tree gives mrpt_rpv::io too.
 add_test(NAME io.consumer_build_tree
   COMMAND sh -c "rm -rf \"$1\" && cmake -S \"$2\" -B \"$1\" -DCMAKE_BUILD_TYPE=Release -Dmrpt_rpv_DIR=\"$3\" >/dev/null && cmake --build \"$1\" >/dev/null && \"$1/io_consumer\" \"$4\" \"$1/x.csv\""

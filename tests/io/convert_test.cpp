@@ -182,11 +182,21 @@ TEST(Convert, WritesEveryOutputOfTheJob)
 	mrpt_rpv::Options o;
 	o.max_generations = 150;
 	int calls = 0;
-	const ConvertOutcome out = convert(m, job, o, OutputFrame::Mrpt, [&](const mrpt_rpv::Progress&) { return ++calls > 0; });
+	const mrpt_rpv::StructureOptions so;
+	const ConvertOutcome out = convert(m, job, o, OutputFrame::Mrpt, [&](const mrpt_rpv::Progress&) { return ++calls > 0; },
+									   "convert_test", &so);
 	EXPECT_GT(calls, 0);
 	EXPECT_GT(out.vectorize_ms, 0);
 	EXPECT_EQ(out.written.size(), job.outputs.size() + 1);
 	for (const auto& w : out.written) EXPECT_TRUE(std::filesystem::is_regular_file(w)) << w;
 	rpv_io_test::expectSameSegments(readSegments(d / "s.csv").segments, out.result.segments, 1e-6);
 	EXPECT_GT(out.quality.recall, 0.5);
+	EXPECT_TRUE(out.structure.has_value());
+}
+
+TEST(Convert, ARouteGraphNeedsTheStructureStage)
+{
+	EXPECT_THROW(checkStructureOutputs({"a.csv", "b/c.route.geojson"}, false), InputError);
+	EXPECT_NO_THROW(checkStructureOutputs({"a.csv", "b/c.route.geojson"}, true));
+	EXPECT_NO_THROW(checkStructureOutputs({"a.csv", "a.sdf", "a.building.yaml", "a.nav2.yaml"}, false));
 }

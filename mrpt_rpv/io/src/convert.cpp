@@ -301,6 +301,13 @@ void checkOutputs(const std::vector<std::string>& outputs, const std::vector<std
 	}
 }
 
+void checkStructureOutputs(const std::vector<std::string>& outputs, bool structure)
+{
+	for (const auto& o : outputs)
+		if (!structure && needsStructure(outputFormatOf(o)))
+			throw InputError(o, "a route graph needs the structure stage (rooms and doors): drop --no-structure");
+}
+
 std::string printablePath(const std::string& path)
 {
 	std::string out;
@@ -348,7 +355,8 @@ Structure buildStructureAfter(const mrpt::maps::COccupancyGridMap2D& grid, const
 }
 
 ConvertOutcome convert(const LoadedMap& map, const ConvertJob& job, const Options& options, OutputFrame frame,
-	const ProgressCallback& progress, const std::string& tool, const StructureOptions* structure)
+	const ProgressCallback& progress, const std::string& tool, const StructureOptions* structure,
+	const ExportOptions* exports)
 {
 	using Clock = std::chrono::steady_clock;
 	ConvertOutcome out;
@@ -365,6 +373,7 @@ ConvertOutcome convert(const LoadedMap& map, const ConvertJob& job, const Option
 	const MapInfo info = printableInfo(map.info);
 	ExportData d = exportDataOf(map, info, out, options, frame, job, tool);
 	d.structure_options = structure;
+	d.export_options = exports;
 	writeJob(job, d, out.written);
 	return out;
 }

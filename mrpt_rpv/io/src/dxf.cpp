@@ -138,13 +138,6 @@ void rooms(std::ostream& o, const ExportData& d)
 	}
 }
 
-std::vector<mrpt::math::TSegment2D> doorSegments(const Structure& s)
-{
-	std::vector<mrpt::math::TSegment2D> out;
-	for (const Door& d : s.doors) out.emplace_back(s.graph.vertices[d.a], s.graph.vertices[d.b]);
-	return out;
-}
-
 void entities(std::ostream& o, const ExportData& d, const std::vector<mrpt::math::TSegment2D>& walls)
 {
 	group(o, 0, "SECTION");
@@ -152,7 +145,7 @@ void entities(std::ostream& o, const ExportData& d, const std::vector<mrpt::math
 	lines(o, kLayer, walls);
 	if (d.structure)
 	{
-		lines(o, "DOORS", d.frame.apply(doorSegments(*d.structure)));
+		lines(o, "DOORS", d.frame.apply(detail::doorSegments(*d.structure)));
 		rooms(o, d);
 	}
 	group(o, 0, "ENDSEC");

@@ -1,5 +1,6 @@
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt_rpv/io/errors.h>
+#include <mrpt_rpv/io/export_options.h>
 #include <mrpt_rpv/io/file_checks.h>
 #include <mrpt_rpv/io/options_io.h>
 #include "text_util.h"
@@ -155,6 +156,26 @@ std::string structureOptionsIni(const StructureOptions& o)
 {
 	mrpt::config::CConfigFileMemory ini;
 	o.saveToConfigFile(ini, kStructureSection);
+	return ini.getContent();
+}
+
+void loadExportOptionsFile(const std::string& path, ExportOptions& o)
+{
+	loadSection(path, kExportSection, o);
+	try
+	{
+		o.validate();
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw InputError(path, "[" + std::string(kExportSection) + "] " + e.what());
+	}
+}
+
+std::string exportOptionsIni(const ExportOptions& o)
+{
+	mrpt::config::CConfigFileMemory ini;
+	o.saveToConfigFile(ini, kExportSection);
 	return ini.getContent();
 }
 

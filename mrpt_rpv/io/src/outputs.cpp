@@ -21,7 +21,7 @@ std::string supportedList()
 {
 	std::string s;
 	for (OutputFormat f : allOutputFormats()) s += (s.empty() ? "" : ", ") + extensionOf(f);
-	return s;
+	return s + ", .world";
 }
 
 // The metadata both vector formats carry.
@@ -42,10 +42,13 @@ SegmentFile segmentFileOf(const ExportData& d)
 
 const std::vector<OutputFormat>& allOutputFormats()
 {
-	static const std::vector<OutputFormat> all = {OutputFormat::Csv, OutputFormat::GeoJson,
-		OutputFormat::Svg, OutputFormat::Png, OutputFormat::Dxf, OutputFormat::Scene, OutputFormat::Report};
+	static const std::vector<OutputFormat> all = {OutputFormat::Csv, OutputFormat::GeoJson, OutputFormat::Svg,
+		OutputFormat::Png, OutputFormat::Dxf, OutputFormat::Scene, OutputFormat::Report, OutputFormat::SdfWorld,
+		OutputFormat::RmfBuilding, OutputFormat::Nav2Zones, OutputFormat::RouteGraph};
 	return all;
 }
+
+bool needsStructure(OutputFormat f) { return f == OutputFormat::RouteGraph; }
 
 std::string extensionOf(OutputFormat f)
 {
@@ -58,14 +61,22 @@ std::string extensionOf(OutputFormat f)
 		case OutputFormat::Dxf: return ".dxf";
 		case OutputFormat::Scene: return ".3Dscene";
 		case OutputFormat::Report: return ".json";
+		case OutputFormat::SdfWorld: return ".sdf";
+		case OutputFormat::RmfBuilding: return ".building.yaml";
+		case OutputFormat::Nav2Zones: return ".nav2.yaml";
+		case OutputFormat::RouteGraph: return ".route.geojson";
 	}
 	return "?";
 }
 
 OutputFormat outputFormatOf(const std::string& path)
 {
-	for (OutputFormat f : allOutputFormats())
-		if (endsWithNoCase(path, extensionOf(f)) && path.size() > extensionOf(f).size()) return f;
+	// The longest extension first: a.route.geojson is a route graph.
+	std::vector<std::pair<std::string, OutputFormat>> exts = {{".world", OutputFormat::SdfWorld}};
+	for (OutputFormat f : allOutputFormats()) exts.emplace_back(extensionOf(f), f);
+	std::stable_sort(exts.begin(), exts.end(), [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+	for (const auto& [ext, f] : exts)
+		if (endsWithNoCase(path, ext) && path.size() > ext.size()) return f;
 	throw InputError(path, "unknown output extension (supported: " + supportedList() + ")");
 }
 
@@ -80,6 +91,10 @@ void writeOutput(const std::string& path, const ExportData& data)
 		case OutputFormat::Dxf: return writeDxf(path, data);
 		case OutputFormat::Scene: return writeScene(path, data);
 		case OutputFormat::Report: return writeReport(path, data);
+		case OutputFormat::SdfWorld: return writeSdfWorld(path, data);
+		case OutputFormat::RmfBuilding: return writeRmfBuilding(path, data);
+		case OutputFormat::Nav2Zones: return writeNav2Zones(path, data);
+		case OutputFormat::RouteGraph: return writeRouteGraph(path, data);
 	}
 }
 

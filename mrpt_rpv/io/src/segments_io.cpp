@@ -44,13 +44,6 @@ std::string number(double v)
 	return std::string(buf, r.ptr);
 }
 
-std::string oneLine(std::string s)
-{
-	for (char& c : s)
-		if (c == '\n' || c == '\r') c = ' ';
-	return s;
-}
-
 std::vector<std::string> splitCommas(const std::string& line)
 {
 	std::vector<std::string> out;

@@ -8,7 +8,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cctype>
+#include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -210,6 +213,38 @@ std::vector<cv::Point> pixelsOf(const mrpt::maps::COccupancyGridMap2D& g, const 
 	return out;
 }
 }  // namespace
+
+std::string plainNumber(double v)
+{
+	const double r = roundNano(v);
+	char buf[64];
+	const auto res = std::to_chars(buf, buf + sizeof(buf), r == 0 ? 0.0 : r);
+	return std::string(buf, res.ptr);
+}
+
+std::string mapStemName(const ExportData& d, const std::string& fallback)
+{
+	if (!d.map) return fallback;
+	std::string stem = std::filesystem::path(d.map->path).filename().string();
+	stem = stem.substr(0, stem.find('.'));
+	for (char& c : stem)
+		if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+	return stem.empty() ? fallback : stem;
+}
+
+std::vector<mrpt::math::TSegment2D> doorSegments(const Structure& s)
+{
+	std::vector<mrpt::math::TSegment2D> out;
+	for (const Door& d : s.doors) out.emplace_back(s.graph.vertices[d.a], s.graph.vertices[d.b]);
+	return out;
+}
+
+TPoint2D doorMiddle(const Structure& s, const Door& d)
+{
+	const auto& a = s.graph.vertices[d.a];
+	const auto& b = s.graph.vertices[d.b];
+	return {(a.x + b.x) / 2, (a.y + b.y) / 2};
+}
 
 std::vector<TPoint2D> ringOut(const ExportData& d, const std::vector<TPoint2D>& ring)
 {

@@ -38,6 +38,18 @@ void svgLineGroup(std::ostream& o, const char* id, const char* colour, double wi
  * fractional bits, for cv::line's shift 4). */
 cv::Point overlayPixel(const mrpt::maps::COccupancyGridMap2D& g, const mrpt::math::TPoint2D& p, double k);
 
+// --- shared by the writers of other tools' files (defined in structure_out.cpp)
+/** The shortest text that reads back as roundNano(v) ("0" for -0). */
+std::string plainNumber(double v);
+/** A name for a world, model or building: the map file's name without its
+ * extensions, every character but letters, digits, '_' and '-' as '_';
+ * `fallback` without a map or for an empty stem. */
+std::string mapStemName(const ExportData& d, const std::string& fallback);
+/** The door segments of s (graph vertices), in Structure::doors order. */
+std::vector<mrpt::math::TSegment2D> doorSegments(const Structure& s);
+/** Where a door's two jambs meet: its middle. */
+mrpt::math::TPoint2D doorMiddle(const Structure& s, const Door& d);
+
 /** A ring in the output frame, orientation kept (the frame is rigid). */
 std::vector<mrpt::math::TPoint2D> ringOut(const ExportData& d, const std::vector<mrpt::math::TPoint2D>& ring);
 

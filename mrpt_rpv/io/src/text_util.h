@@ -31,6 +31,14 @@ inline std::string trim(const std::string& s)
 	return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
+/** `s` on one line: line breaks (a newline in a file name) as blanks. */
+inline std::string oneLine(std::string s)
+{
+	for (char& c : s)
+		if (c == '\n' || c == '\r') c = ' ';
+	return s;
+}
+
 /** Text safe inside XML elements and double-quoted attributes. */
 inline std::string xmlEscape(const std::string& in)
 {

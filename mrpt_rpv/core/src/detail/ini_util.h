@@ -100,6 +100,15 @@ IniKey<T> iniKey(const char* name, M T::*member, const char* doc)
 		[member](const T& o) { return formatIni(o.*member); }};
 }
 
+/** A key for a std::string member (the value as written, comment and blanks
+ * stripped). */
+template <typename T>
+IniKey<T> iniStringKey(const char* name, std::string T::*member, const char* doc)
+{
+	return {name, doc, [member](T& o, const std::string& v) { o.*member = v; },
+		[member](const T& o) { return o.*member; }};
+}
+
 /** Reads the keys of `section` present in `source` into `o`; throws for an
  * unknown key or a bad value. */
 template <typename T>

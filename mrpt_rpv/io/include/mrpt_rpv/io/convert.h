@@ -2,6 +2,7 @@
 // as library calls (the app only parses arguments and reports).
 #pragma once
 
+#include <mrpt_rpv/io/export_options.h>
 #include <mrpt_rpv/io/frame.h>
 #include <mrpt_rpv/io/map_loader.h>
 #include <mrpt_rpv/metrics.h>
@@ -67,6 +68,11 @@ bool sameFile(const std::string& a, const std::string& b);
  * sameFile(). Call it before anything is written. */
 void checkOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
 
+/** Throws InputError "<output>: a route graph needs the structure stage ..."
+ * for an output whose format needsStructure() when `structure` is false
+ * (--no-structure). Call it before anything is written. */
+void checkStructureOutputs(const std::vector<std::string>& outputs, bool structure);
+
 /** A path as text for file contents (report, CSV and DXF headers, SVG
  * titles, GeoJSON metadata): valid UTF-8 is kept, a backslash becomes
  * "\\", control characters and bytes that are not UTF-8 become "\xHH". The
@@ -99,13 +105,15 @@ Structure buildStructureAfter(
 	const ProgressCallback& progress = {});
 
 /** Vectorizes `map`, builds its structure (if `structure` is not null; see
- * buildStructureAfter()) and writes the job's outputs (in `frame`). `tool`
+ * buildStructureAfter()) and writes the job's outputs (in `frame`; the SDF,
+ * OpenRMF and Nav2 files with `exports`, the defaults if null). `tool`
  * names the writer in the files' metadata. Throws what vectorize(),
  * buildStructure() and the writers throw (std::invalid_argument,
  * OutputError). */
 ConvertOutcome convert(
 	const LoadedMap& map, const ConvertJob& job, const Options& options,
 	OutputFrame frame, const ProgressCallback& progress = {},
-	const std::string& tool = "mrpt_rpv", const StructureOptions* structure = nullptr);
+	const std::string& tool = "mrpt_rpv", const StructureOptions* structure = nullptr,
+	const ExportOptions* exports = nullptr);
 
 }  // namespace mrpt_rpv::io

@@ -3,6 +3,7 @@
 
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/math/TSegment2D.h>
+#include <mrpt_rpv/io/export_options.h>
 #include <mrpt_rpv/io/frame.h>
 #include <mrpt_rpv/io/map_loader.h>
 #include <mrpt_rpv/metrics.h>
@@ -25,14 +26,24 @@ enum class OutputFormat
 	Dxf,  //!< .dxf: AutoCAD R12 LINE entities, metres
 	Scene,	//!< .3Dscene: MRPT COpenGLScene (grid + CSetOfLines)
 	Report,	 //!< .json: input, options, quality, run statistics, trace
+	SdfWorld,  //!< .sdf or .world: a Gazebo SDF world, one box per straight wall
+	RmfBuilding,  //!< .building.yaml: an OpenRMF traffic-editor building
+	Nav2Zones,	//!< .nav2.yaml: Nav2 Vector Object Server parameters
+	RouteGraph,	 //!< .route.geojson: a Nav2 Route Server graph (needs the structure)
 };
-/** The extension, with its dot: ".csv", ..., ".3Dscene", ".json". */
+/** The extension, with its dot: ".csv", ..., ".3Dscene", ".json", ".sdf",
+ * ".building.yaml", ".nav2.yaml", ".route.geojson". */
 std::string extensionOf(OutputFormat f);
-/** The format of an output path, by extension (case-insensitive); throws
- * InputError naming the path and the supported extensions otherwise. */
+/** The format of an output path, by extension (case-insensitive; ".world"
+ * is SdfWorld too, the longest extension wins: a.route.geojson is a route
+ * graph); throws InputError naming the path and the supported extensions
+ * otherwise. */
 OutputFormat outputFormatOf(const std::string& path);
 /** All formats, in the order of OutputFormat. */
 const std::vector<OutputFormat>& allOutputFormats();
+/** Whether the format needs the structure stage (rooms and doors): only the
+ * route graph; the others fall back to the segments without it. */
+bool needsStructure(OutputFormat f);
 
 /** Everything an output may show. The pointers must outlive the call;
  * `result` may be null (segments that come from elsewhere). */
@@ -58,10 +69,31 @@ struct ExportData
 	 * stay the segments. */
 	const Structure* structure = nullptr;
 	const StructureOptions* structure_options = nullptr;  //!< listed in the report
+	/** Options of the SDF, OpenRMF and Nav2 writers (null: the defaults). */
+	const ExportOptions* export_options = nullptr;
 };
 
+/** A straight run of walls: one box of an SDF world. */
+struct WallRun
+{
+	mrpt::math::TSegment2D segment;	 //!< from the run's first vertex to its last
+	/** Whether more walls meet at each end (a corner or junction: the box
+	 * reaches half a thickness past it to close the corner) or the wall ends
+	 * there (a free end, a door jamb: the box stops at the vertex). */
+	bool joined1 = false, joined2 = false;
+	std::vector<size_t> walls;	//!< the WallGraph::walls it covers
+};
+
+/** The walls of `g` merged into straight runs: walls that continue each
+ * other through a shared vertex (pointing on, not back) are one run while
+ * every vertex of it lies within `tolerance` (metres) of the line through the
+ * run's ends; at a junction the straightest continuation wins. Every wall is
+ * in exactly one run. Deterministic (walls in index order). */
+std::vector<WallRun> straightWallRuns(const WallGraph& g, double tolerance);
+
 /** Writes `path` in the format of its extension, atomically. Throws
- * InputError (unknown extension) or OutputError.
+ * InputError (unknown extension, a route graph without data.structure) or
+ * OutputError.
  * With data.structure (every coordinate through data.frame):
  * - GeoJSON: one Feature per wall chain (LineString through shared vertex
  *   coordinates, properties kind "wall", id, vertices, length_m), per door
@@ -74,7 +106,22 @@ struct ExportData
  * - DXF: layers WALLS (LINE per wall), DOORS (LINE per door), ROOMS (closed
  *   POLYLINE per ring: R12 has no LWPOLYLINE) and ROOM_LABELS (TEXT).
  * - Report: "structure" with the counts, the graph, doors, rooms and the
- *   graph's quality (evaluateQuality() of its walls). */
+ *   graph's quality (evaluateQuality() of its walls).
+ * The files of other tools (data.export_options):
+ * - SDF world (SDFormat 1.6): a ground plane, a sun, and a static model
+ *   "walls" with one box link per straightWallRuns() run (doors stay open);
+ *   without a structure one box per segment.
+ * - OpenRMF building (traffic-editor, coordinate_system reference_image):
+ *   one level with the graph's vertices in the pixels of the grid's picture
+ *   (x right, y down, one pixel a cell), walls and doors as vertex-index
+ *   pairs, one floor per room (outer ring), a measurement that fixes the
+ *   scale (metres per pixel = the resolution), and lanes from every room
+ *   through its doors (the route graph).
+ * - Nav2 Vector Object Server parameters (vector_object_server:
+ *   ros__parameters: shapes ...): rooms, walls, doors, obstacles as chosen.
+ * - Nav2 Route Server GeoJSON: a Point node per room (its label point, inside
+ *   the room) and per door (its middle), two LineString edges (one each way)
+ *   per room-door pair; ids unique over nodes and edges. */
 void writeOutput(const std::string& path, const ExportData& data);
 
 /** Writes the fitness plot (best and mean fitness over generations) of
@@ -91,5 +138,9 @@ void writePngOverlay(const std::string& path, const ExportData& data);
 void writeDxf(const std::string& path, const ExportData& data);
 void writeScene(const std::string& path, const ExportData& data);
 void writeReport(const std::string& path, const ExportData& data);
+void writeSdfWorld(const std::string& path, const ExportData& data);
+void writeRmfBuilding(const std::string& path, const ExportData& data);
+void writeNav2Zones(const std::string& path, const ExportData& data);
+void writeRouteGraph(const std::string& path, const ExportData& data);
 
 }  // namespace mrpt_rpv::io
