@@ -3,7 +3,9 @@
 #   bash share/scripts/setup.sh [BUILD_DIR]      (default: build)
 # Installs with apt-get (as root, or through sudo): MRPT 2.5 dev packages,
 # OpenCV, Eigen, GEOS, nlohmann-json, GoogleTest, Google Benchmark, cmake,
-# ninja, python3-ezdxf (the tests read the DXF with it); then configures
+# ninja, python3-ezdxf (the tests read the DXF with it), libsdformat-dev and
+# libyaml-cpp-dev (the tests read the Gazebo worlds, OpenRMF buildings and
+# Nav2 parameters with them); then configures
 # and builds everything into BUILD_DIR.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -14,7 +16,7 @@ packages=(
 	libmrpt-maps-dev libmrpt-slam-dev libmrpt-tclap-dev
 	libopencv-dev libeigen3-dev nlohmann-json3-dev libgeos-dev
 	libgtest-dev libbenchmark-dev
-	python3-ezdxf
+	python3-ezdxf libsdformat-dev libyaml-cpp-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -543,6 +543,36 @@ TEST(RpvConvert, NoStructureWritesTheSegmentsOnly)
 	EXPECT_TRUE(featuresOfKind(readJson(d / "x.geojson"), "room").empty());
 }
 
+TEST(RpvConvert, FilesOfOtherToolsWithTheirOptions)
+{
+	TempDir d;
+	writeFile(d / "e.ini", "[EXPORT]\nwall_height = 3.25\nnav2_kinds = walls\nlevel_name = ground\n");
+	const AppRun r = runApp(fast({map("lse_arena.yaml"), "--config", d / "e.ini", "-o", d / "w.world", "-o",
+		d / "b.building.yaml", "-o", d / "z.nav2.yaml", "-o", d / "r.route.geojson", "-o", d / "x.json"}));
+	ASSERT_EQ(r.code, 0) << r.err;
+	EXPECT_TRUE(has(readFile(d / "w.world"), "<sdf version=\"1.6\">"));
+	EXPECT_TRUE(has(readFile(d / "w.world"), " 3.25</size>"));
+	EXPECT_TRUE(has(readFile(d / "b.building.yaml"), "\n  ground:\n"));
+	EXPECT_FALSE(has(readFile(d / "z.nav2.yaml"), "room_1:"));
+	EXPECT_TRUE(has(readFile(d / "z.nav2.yaml"), "wall_1:"));
+	const auto route = nlohmann::json::parse(readFile(d / "r.route.geojson"));
+	EXPECT_FALSE(route["features"].empty());
+	EXPECT_EQ(readJson(d / "x.json")["export_options"]["wall_height"], 3.25);
+	for (const char* f : {"w.world", "b.building.yaml", "z.nav2.yaml", "r.route.geojson"})
+		EXPECT_TRUE(has(r.err, std::string("wrote ") + (d / f))) << f << ": " << r.err;
+	// --out-dir writes them by extension too.
+	const AppRun dir = runApp(fast({map("lse_arena.yaml"), "--out-dir", d / "all", "--formats",
+		"sdf,building.yaml,nav2.yaml,route.geojson", "-q"}));
+	ASSERT_EQ(dir.code, 0) << dir.err;
+	for (const char* f : {"lse_arena.sdf", "lse_arena.building.yaml", "lse_arena.nav2.yaml", "lse_arena.route.geojson"})
+		EXPECT_TRUE(std::filesystem::is_regular_file(d / (std::string("all/") + f))) << f;
+	// Bad [EXPORT] values and a route graph without the structure: exit 2, nothing written.
+	writeFile(d / "bad.ini", "[EXPORT]\nwall_colour = grey\n");
+	expectRejected(d, {map("lse_arena.yaml"), "--config", d / "bad.ini"}, 2, {"bad.ini", "wall_colour"});
+	expectRejected(d, {map("lse_arena.yaml"), "--no-structure", "-o", d / "out/r.route.geojson"}, 2,
+		{"r.route.geojson", "structure"});
+}
+
 TEST(RpvConvert, StructureOptionsComeFromTheConfig)
 {
 	TempDir d;

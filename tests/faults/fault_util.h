@@ -213,7 +213,8 @@ inline void expectComplete(const std::string& path, const std::string& ref, cons
 	ASSERT_FALSE(ref_text.empty()) << "no reference file " << ref;
 	try
 	{
-		if (endsWith(path, "_path.csv") || endsWith(path, ".yaml") || endsWith(path, ".pgm"))
+		if (endsWith(path, "_path.csv") || endsWith(path, ".yaml") || endsWith(path, ".pgm") || endsWith(path, ".sdf") ||
+			endsWith(path, ".route.geojson"))
 			EXPECT_EQ(text, ref_text) << "differs from the complete run's";
 		else if (endsWith(path, ".csv") || endsWith(path, ".geojson"))
 		{

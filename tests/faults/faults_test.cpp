@@ -30,10 +30,11 @@ std::vector<std::string> operator+(std::vector<std::string> a, const std::vector
 
 /** Every output format of rpv-convert, and the two plot formats (one plot a
  * run). */
-const std::vector<std::string> kConvertOutputs = {"x.csv", "x.geojson", "x.svg", "x.png", "x.dxf", "x.3Dscene", "x.json"};
+const std::vector<std::string> kConvertOutputs = {"x.csv", "x.geojson", "x.svg", "x.png", "x.dxf", "x.3Dscene", "x.json",
+	"x.sdf", "x.building.yaml", "x.nav2.yaml", "x.route.geojson"};
 const std::vector<std::string> kPlots = {"fit.svg", "fit.png"};
 const std::vector<std::string> kAllConvertOutputs = {"x.csv", "x.geojson", "x.svg", "x.png", "x.dxf", "x.3Dscene",
-	"x.json", "fit.png"};
+	"x.json", "x.sdf", "x.building.yaml", "x.nav2.yaml", "x.route.geojson", "fit.png"};
 
 /** -o DIR/NAME (--plot for fit.*) for every name. */
 std::vector<std::string> outputArgs(const std::string& dir, const std::vector<std::string>& names)

@@ -595,3 +595,18 @@ TEST(Outputs, ToolFormatsByExtension)
 	EXPECT_THROW(outputFormatOf(".building.yaml"), InputError);
 }
 }  // namespace
+
+namespace
+{
+TEST(ExportOptions, TheBundledDefaultIniHoldsTheExportDefaults)
+{
+	const std::string path = std::string(RPV_SHARE_DIR) + "/config/rpv-default.ini";
+	ExportOptions o;
+	o.wall_height = 9, o.wall_material = "x";  // must be overwritten by the file
+	loadExportOptionsFile(path, o);
+	EXPECT_EQ(o.values(), ExportOptions().values()) << "regenerate it with rpv-convert --dump-config";
+	std::vector<std::string> keys;
+	mrpt::config::CConfigFileMemory(rpv_io_test::readFile(path)).getAllKeys("EXPORT", keys);
+	EXPECT_EQ(keys.size(), ExportOptions::keys().size());
+}
+}  // namespace

@@ -454,6 +454,36 @@ TEST(RpvSlamPost, SimpleMapAndRawlogGiveEveryOutput)
 	EXPECT_GT(double(near) / double(mrpt_rpv::samplePoints(segs, 0.1).size()), 0.9);
 }
 
+TEST(RpvSlamPost, FormatsAddTheFilesOfOtherTools)
+{
+	TempDir d;
+	writeSimpleMap(d / "kf.simplemap.gz");
+	writeText(d / "c.ini", "[GRID]\nresolution = 0.1\n[RPV]\nmax_seconds = 5\n[EXPORT]\nwall_height = 2.75\n");
+	const auto r = slamPost({d / "kf.simplemap.gz", "-o", d / "out", "--config", d / "c.ini", "--formats",
+		"sdf,.building.yaml,nav2.yaml,route.geojson,dxf"});
+	ASSERT_EQ(r.code, 0) << r.err;
+	for (const char* ext : {".csv", ".json", ".sdf", ".building.yaml", ".nav2.yaml", ".route.geojson", ".dxf"})
+		EXPECT_TRUE(fs::exists(d / (std::string("out/kf") + ext))) << ext;
+	EXPECT_NE(slurp(d / "out/kf.sdf").find(" 2.75</size>"), std::string::npos);
+	const json route = json::parse(slurp(d / "out/kf.route.geojson"));
+	const json report = json::parse(slurp(d / "out/kf.json"));
+	size_t nodes = 0;
+	for (const auto& f : route["features"]) nodes += f["geometry"]["type"] == "Point";
+	EXPECT_EQ(nodes, report["structure"]["counts"]["rooms"].get<size_t>() + report["structure"]["counts"]["doors"].get<size_t>());
+	// Unknown, standard or structure-needing formats without the structure: exit 2, nothing written.
+	for (const auto& [formats, mention] : std::vector<std::pair<std::string, std::string>>{
+			 {"yaml", "unknown output extension"}, {"csv", "'csv' is written anyway"},
+			 {"sdf,sdf", "'sdf' is given twice"}, {"route.geojson", "needs the structure stage"}})
+	{
+		std::vector<std::string> args{d / "kf.simplemap.gz", "-o", d / "bad", "--formats", formats};
+		if (formats == "route.geojson") args.push_back("--no-structure");
+		const auto b = slamPost(args);
+		EXPECT_EQ(b.code, 2) << formats << ": " << b.err;
+		EXPECT_TRUE(mentions(b, mention)) << "expected '" << mention << "' in: " << b.err;
+		EXPECT_FALSE(fs::exists(d / "bad")) << formats;
+	}
+}
+
 TEST(RpvSlamPost, BadInputExits2NamingTheFileAndWritesNothing)
 {
 	TempDir d;

@@ -94,6 +94,7 @@ void writeReport(const std::string& path, const ExportData& d)
 	if (d.result) j["run"] = runJson(*d.result);
 	if (d.structure) j["structure"] = detail::structureReport(d);
 	if (d.structure_options) j["structure_options"] = optionsJson(d.structure_options->values());
+	if (d.export_options) j["export_options"] = optionsJson(d.export_options->values());
 	j["outputs"] = d.outputs;
 	writeTextAtomically(path, [&](std::ostream& out) { out << j.dump(1) << "\n"; });
 }
