@@ -59,6 +59,15 @@ target_compile_definitions(structure_gt_test PRIVATE
 rpv_set_warnings(structure_gt_test)
 gtest_discover_tests(structure_gt_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
+# Our OpenRMF writer read back by the reader of rmf_demos' buildings.
+add_executable(rmf_export_test rmf_export_test.cpp)
+target_link_libraries(rmf_export_test PRIVATE rpv_structure mrpt_rpv::io GTest::gtest_main)
+target_compile_definitions(rmf_export_test PRIVATE
+  RPV_BENCH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  RPV_SHARE_DIR="${PROJECT_SOURCE_DIR}/share")
+rpv_set_warnings(rmf_export_test)
+gtest_discover_tests(rmf_export_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
 if(RPV_BUILD_BENCH)
   add_executable(rpv-bench-structure bench_structure.cpp structure_picture.cpp)
   target_link_libraries(rpv-bench-structure PRIVATE rpv_structure mrpt_rpv::mrpt_rpv mrpt::tclap)

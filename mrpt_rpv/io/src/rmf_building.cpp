@@ -113,9 +113,15 @@ void addStructure(const Structure& s, Level& l)
 	for (size_t i = 0; i < s.doors.size(); i++)
 	{
 		const Door& d = s.doors[i];
-		const size_t door_node = l.vertices.add(detail::doorMiddle(s, d), "door_" + std::to_string(i + 1));
+		size_t door_node = 0;
+		bool have_node = false;
 		for (int room : {d.room_a, d.room_b})
-			if (room > 0 && size_t(room) <= room_node.size()) l.lanes.emplace_back(room_node[size_t(room) - 1], door_node);
+		{
+			if (room <= 0 || size_t(room) > room_node.size()) continue;
+			if (!have_node) door_node = l.vertices.add(detail::doorMiddle(s, d), "door_" + std::to_string(i + 1));
+			have_node = true;
+			l.lanes.emplace_back(room_node[size_t(room) - 1], door_node);
+		}
 	}
 }
 
