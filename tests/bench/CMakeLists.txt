@@ -73,6 +73,10 @@ if(RPV_BUILD_BENCH)
   target_link_libraries(rpv-bench-structure PRIVATE rpv_structure mrpt_rpv::mrpt_rpv mrpt::tclap)
   rpv_set_warnings(rpv-bench-structure)
 
+  add_executable(rpv-bench-exports bench_exports.cpp)
+  target_link_libraries(rpv-bench-exports PRIVATE mrpt_rpv::io mrpt::tclap)
+  rpv_set_warnings(rpv-bench-exports)
+
   add_executable(rpv-structure-data rpv-structure-data.cpp)
   target_link_libraries(rpv-structure-data PRIVATE rpv_structure mrpt_rpv::mrpt_rpv mrpt::tclap)
   rpv_set_warnings(rpv-structure-data)

@@ -8,6 +8,8 @@
 #include <mrpt_rpv/structure/structure.h>
 #include <mrpt_rpv/vectorize.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 
