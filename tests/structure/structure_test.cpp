@@ -250,3 +250,72 @@ TEST(Structure, GraphIsAsFaithfulAsTheSegmentsOnARealMap)
 		for (const Polygon& p : s.free_space) EXPECT_TRUE(validPolygon(p)) << map;
 	}
 }
+
+namespace
+{
+/** Sets every cell within `band` metres of a wall of `p` (but not on it) to
+ * unknown: the band of uncertain cells many maps draw along their walls. */
+void addHalo(mrpt::maps::COccupancyGridMap2D& g, const Plan& p, double band)
+{
+	for (unsigned cy = 0; cy < g.getSizeY(); cy++)
+		for (unsigned cx = 0; cx < g.getSizeX(); cx++)
+		{
+			const TPoint2D c(g.idx2x(cx), g.idx2y(cy));
+			for (const auto& w : p.walls)
+			{
+				const double d = TSegment2D(TPoint2D(w.x1, w.y1), TPoint2D(w.x2, w.y2)).distance(c);
+				if (d > p.thickness / 2 + 1e-9 && d <= p.thickness / 2 + band) g.setCell(cx, cy, 0.5f);
+			}
+		}
+}
+}  // namespace
+
+TEST(Structure, AHaloOfUnknownAlongTheWallsAndPocketsInsideKeepRoomsClosed)
+{
+	Plan plan = twoRooms();
+	auto grid = drawPlan(plan, 0.05);
+	addHalo(grid, plan, 0.09);	// 2 cells of unknown on both sides of every wall
+	// Unknown pockets inside the left room (under furniture the laser missed).
+	for (int cx = 40; cx < 52; cx++)
+		for (int cy = 40; cy < 50; cy++) grid.setCell(unsigned(cx), unsigned(cy), 0.5f);
+	const Structure s = buildStructure(grid, plan.segments(), {});
+	ASSERT_EQ(s.rooms.size(), 2u);
+	for (const Room& r : s.rooms)
+	{
+		EXPECT_TRUE(r.closed) << "room " << r.id;
+		EXPECT_NEAR(r.area_m2, 16.0, 0.8);
+	}
+	// A real opening to unexplored space still opens the room: remove a
+	// stretch of the outer wall and make the outside unknown.
+	Plan open = twoRooms();
+	open.walls[0] = {0.3, 0.3, 2.0, 0.3};
+	open.walls.push_back({3.5, 0.3, 8.3, 0.3});
+	auto g2 = drawPlan(open, 0.05);
+	const Structure s2 = buildStructure(g2, open.segments(), {});
+	EXPECT_LT(s2.stats.closed_rooms, s2.rooms.size());
+}
+
+TEST(Structure, FurnitureOutlinesMakeNoDoors)
+{
+	// One room with a free-standing shelf (1.8 m, apart from the walls) across
+	// its middle: the gaps from its ends to the side walls are door-wide (1.0
+	// and 1.6 m) and would cut the room in two, but a shelf is no jamb; with
+	// door_jamb_walls 0 it would.
+	Plan p;
+	p.size_x = 5.0, p.size_y = 4.6;
+	p.walls = {{0.3, 0.3, 4.7, 0.3}, {4.7, 0.3, 4.7, 4.3}, {4.7, 4.3, 0.3, 4.3}, {0.3, 4.3, 0.3, 0.3},
+		{1.3, 2.3, 3.1, 2.3}};
+	p.free_boxes = {{0.3, 0.3, 4.7, 4.3}};
+	const auto grid = drawPlan(p, 0.05);
+	const Structure s = buildStructure(grid, p.segments(), {});
+	EXPECT_TRUE(s.doors.empty()) << s.doors.size() << " doors";
+	EXPECT_EQ(s.rooms.size(), 1u);
+	StructureOptions any;
+	any.door_jamb_walls = 0;
+	const Structure loose = buildStructure(grid, p.segments(), any);
+	EXPECT_EQ(loose.doors.size(), 2u) << "the shelf does not make door candidates at all";
+	EXPECT_EQ(loose.rooms.size(), 2u);
+	// A real door (two wall stubs of the building) is still found.
+	const Plan two = twoRooms();
+	EXPECT_EQ(buildStructure(drawPlan(two, 0.05), two.segments(), {}).doors.size(), 1u);
+}

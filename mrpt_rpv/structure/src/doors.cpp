@@ -7,6 +7,7 @@
 
 #include "cell_geom.h"
 #include "seg_index.h"
+#include "union_find.h"
 
 namespace mrpt_rpv::structure
 {
@@ -33,6 +34,20 @@ std::vector<End> danglingEnds(const CellGraph& g)
 	for (size_t v = 0; v < degree.size(); v++)
 		if (degree[v] == 1) ends.push_back({v, unit(g.vertices[other[v]], g.vertices[v])});
 	return ends;
+}
+
+/** Per vertex: the total length (cells) of the walls connected to it (a
+ * door's jambs are ends of walls that belong to the building, not the
+ * short, isolated outlines of furniture and clutter). */
+std::vector<double> componentLength(const CellGraph& g)
+{
+	UnionFind uf(g.vertices.size());
+	for (const auto& e : g.edges) uf.unite(e.a, e.b);
+	std::vector<double> len(g.vertices.size(), 0);
+	for (const auto& e : g.edges) len[uf.find(e.a)] += dist(g.vertices[e.a], g.vertices[e.b]);
+	std::vector<double> out(g.vertices.size(), 0);
+	for (size_t v = 0; v < out.size(); v++) out[v] = len[uf.find(v)];
+	return out;
 }
 
 struct Candidate
@@ -119,7 +134,8 @@ class Finder
 {
    public:
 	Finder(const CellMap& m, const CellGraph& g, const StructureOptions& o)
-		: m_map(m), m_g(g), m_edges(g), m_ends(danglingEnds(g)),
+		: m_map(m), m_g(g), m_edges(g), m_ends(danglingEnds(g)), m_comp(componentLength(g)),
+		  m_min_comp(o.door_jamb_walls / m.frame().resolution),
 		  m_min(o.door_min_width / m.frame().resolution), m_max(o.door_max_width / m.frame().resolution),
 		  m_cos_align(std::cos(o.door_align_deg * M_PI / 180))
 	{
@@ -130,7 +146,9 @@ class Finder
 		std::vector<Candidate> out;
 		for (size_t i = 0; i < m_ends.size(); i++)
 		{
-			for (size_t j = i + 1; j < m_ends.size(); j++) endToEnd(m_ends[i], m_ends[j], out);
+			if (m_comp[m_ends[i].v] < m_min_comp) continue;
+			for (size_t j = i + 1; j < m_ends.size(); j++)
+				if (m_comp[m_ends[j].v] >= m_min_comp) endToEnd(m_ends[i], m_ends[j], out);
 			endToWall(m_ends[i], out);
 		}
 		return out;
@@ -141,6 +159,8 @@ class Finder
 	const CellGraph& m_g;
 	Edges m_edges;
 	std::vector<End> m_ends;
+	std::vector<double> m_comp;
+	double m_min_comp;
 	double m_min, m_max, m_cos_align;
 
 	bool valid(const CellPoint& p, const CellPoint& q, size_t a, size_t b) const

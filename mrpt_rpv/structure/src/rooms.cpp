@@ -139,19 +139,34 @@ void fillPockets(const CellMap& m, const cv::Mat& barrier, cv::Mat& grown)
 		if (c[i] > 0 && owner[size_t(c[i])] > 0) g[i] = owner[size_t(c[i])];
 }
 
-/** Per region: 4-neighbour sides of its cells on barriers and on unknown
- * space (or the grid's edge). */
+/** The barrier cells and the cells within 2 cells of one (the band of
+ * uncertain cells many maps draw along their walls is this wide). */
+cv::Mat nearBarrier(const cv::Mat& barrier)
+{
+	cv::Mat near;
+	cv::dilate(barrier, near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+	return near;
+}
+
+/** Per region: 4-neighbour sides of its cells on barriers (or on unknown
+ * cells within 2 cells of one: the band of uncertain cells many maps draw
+ * along their walls) and on unknown space (or the grid's edge). Unknown
+ * pockets of the region itself (cells the laser did not reach inside it:
+ * fillPockets() gave them to it in `grown`) are not its boundary: a
+ * cluttered office is still closed. */
 struct Boundary
 {
 	std::vector<size_t> barrier, unknown;
 };
 
-Boundary boundaryOf(const CellMap& m, const cv::Mat& labels, const cv::Mat& barrier, int n)
+Boundary boundaryOf(const CellMap& m, const cv::Mat& labels, const cv::Mat& grown, const cv::Mat& barrier, int n)
 {
 	Boundary b{std::vector<size_t>(size_t(n), 0), std::vector<size_t>(size_t(n), 0)};
 	const int W = labels.cols, H = labels.rows;
 	const int32_t* l = labels.ptr<int32_t>(0);
-	const uint8_t* bar = barrier.ptr<uint8_t>(0);
+	const int32_t* own = grown.ptr<int32_t>(0);
+	const cv::Mat near = nearBarrier(barrier);
+	const uint8_t* bar = near.ptr<uint8_t>(0);
 	const uint8_t* cls = m.classes().ptr<uint8_t>(0);
 	int nb[4];
 	for (int y = 0, i = 0; y < H; y++)
@@ -163,7 +178,7 @@ Boundary boundaryOf(const CellMap& m, const cv::Mat& labels, const cv::Mat& barr
 			for (int q : nb)
 				if (q >= 0 && bar[q])
 					b.barrier[size_t(r)]++;
-				else if (q < 0 || cls[q] == CellMap::kUnknown)
+				else if (q < 0 || (cls[q] == CellMap::kUnknown && own[q] != r))
 					b.unknown[size_t(r)]++;
 		}
 	return b;
@@ -231,9 +246,11 @@ class Partition
 	RoomLabels rooms() const
 	{
 		const int reach = int(std::ceil(m_o.snap_cells)) + 2;
-		cv::Mat grown = growOverBarriers(m_labels, m_barrier, m_lines, reach);
+		// Rooms reach the walls over the walls' halo of unknown cells too.
+		const cv::Mat halo = nearBarrier(m_barrier) & (m_map.classes() == CellMap::kUnknown);
+		cv::Mat grown = growOverBarriers(m_labels, m_barrier | halo, m_lines, reach);
 		fillPockets(m_map, m_barrier, grown);
-		const Boundary b = boundaryOf(m_map, m_labels, m_barrier, m_n);
+		const Boundary b = boundaryOf(m_map, m_labels, grown, m_barrier, m_n);
 		std::vector<int> final_id = mergeAndFilter(grown, b);
 		return relabel(grown, final_id, b);
 	}

@@ -81,7 +81,8 @@ struct Room
 	/** The rooms reached through each door: (room id, door index). */
 	std::vector<std::pair<int, size_t>> neighbours;
 	/** Its boundary is walls and doors only: no free cell of it borders
-	 * unexplored space or the map's edge. */
+	 * unexplored space or the map's edge (unknown cells within 2 cells of a
+	 * wall, and unknown pockets inside the room, are not unexplored space). */
 	bool closed = false;
 	size_t free_cells = 0;	//!< free cells of the grid in the room
 };

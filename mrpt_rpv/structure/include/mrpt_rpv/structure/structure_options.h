@@ -42,6 +42,10 @@ struct StructureOptions : public mrpt::config::CLoadableOptions
 	double door_max_width = 2.0;
 	/** The gap must run along the wall it ends (degrees). */
 	double door_align_deg = 30.0;
+	/** A door's jambs end walls whose connected walls are at least this long
+	 * in all (metres): the outlines of furniture and clutter (short, apart
+	 * from the building's walls) make no doors. 0: any wall end. */
+	double door_jamb_walls = 2.0;
 
 	// --- rooms ------------------------------------------------------------------
 	/** Free regions smaller than this (m^2) join the neighbouring room they
