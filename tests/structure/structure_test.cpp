@@ -297,15 +297,15 @@ TEST(Structure, AHaloOfUnknownAlongTheWallsAndPocketsInsideKeepRoomsClosed)
 
 TEST(Structure, FurnitureOutlinesMakeNoDoors)
 {
-	// One room with a free-standing shelf (1.8 m, apart from the walls) across
+	// One room with a free-standing box (0.4 m, apart from the walls) across
 	// its middle: the gaps from its ends to the side walls are door-wide (1.0
-	// and 1.6 m) and would cut the room in two, but a shelf is no jamb; with
+	// and 1.6 m) and would cut the room in two, but a box is no jamb; with
 	// door_jamb_walls 0 it would.
 	Plan p;
-	p.size_x = 5.0, p.size_y = 4.6;
-	p.walls = {{0.3, 0.3, 4.7, 0.3}, {4.7, 0.3, 4.7, 4.3}, {4.7, 4.3, 0.3, 4.3}, {0.3, 4.3, 0.3, 0.3},
-		{1.3, 2.3, 3.1, 2.3}};
-	p.free_boxes = {{0.3, 0.3, 4.7, 4.3}};
+	p.size_x = 3.6, p.size_y = 4.6;
+	p.walls = {{0.3, 0.3, 3.3, 0.3}, {3.3, 0.3, 3.3, 4.3}, {3.3, 4.3, 0.3, 4.3}, {0.3, 4.3, 0.3, 0.3},
+		{1.3, 2.3, 1.7, 2.3}};
+	p.free_boxes = {{0.3, 0.3, 3.3, 4.3}};
 	const auto grid = drawPlan(p, 0.05);
 	const Structure s = buildStructure(grid, p.segments(), {});
 	EXPECT_TRUE(s.doors.empty()) << s.doors.size() << " doors";
@@ -313,7 +313,7 @@ TEST(Structure, FurnitureOutlinesMakeNoDoors)
 	StructureOptions any;
 	any.door_jamb_walls = 0;
 	const Structure loose = buildStructure(grid, p.segments(), any);
-	EXPECT_EQ(loose.doors.size(), 2u) << "the shelf does not make door candidates at all";
+	EXPECT_EQ(loose.doors.size(), 2u) << "the box does not make door candidates at all";
 	EXPECT_EQ(loose.rooms.size(), 2u);
 	// A real door (two wall stubs of the building) is still found.
 	const Plan two = twoRooms();

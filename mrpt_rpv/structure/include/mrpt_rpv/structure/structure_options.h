@@ -43,9 +43,11 @@ struct StructureOptions : public mrpt::config::CLoadableOptions
 	/** The gap must run along the wall it ends (degrees). */
 	double door_align_deg = 30.0;
 	/** A door's jambs end walls whose connected walls are at least this long
-	 * in all (metres): the outlines of furniture and clutter (short, apart
-	 * from the building's walls) make no doors. 0: any wall end. */
-	double door_jamb_walls = 2.0;
+	 * in all (metres): the small outlines of furniture and clutter, apart
+	 * from the building's walls, make no doors. 0: any wall end. (Larger
+	 * values drop more clutter doors but also the doors of maps whose walls
+	 * come in short pieces.) */
+	double door_jamb_walls = 0.5;
 
 	// --- rooms ------------------------------------------------------------------
 	/** Free regions smaller than this (m^2) join the neighbouring room they
