@@ -319,3 +319,27 @@ TEST(Structure, FurnitureOutlinesMakeNoDoors)
 	const Plan two = twoRooms();
 	EXPECT_EQ(buildStructure(drawPlan(two, 0.05), two.segments(), {}).doors.size(), 1u);
 }
+
+TEST(Structure, AThickWallSeenAsTwoFacesHasOneDoor)
+{
+	// The partition wall is 0.25 m thick and comes as its two faces (what a
+	// vectorizer gives for thick walls): one gap, two door candidates (one
+	// per face) with a sliver between them; one door must stay.
+	Plan p = twoRooms();
+	p.thickness = 0.25;
+	const auto grid = drawPlan(p, 0.05);
+	std::vector<TSegment2D> segs;
+	for (size_t i = 0; i < 4; i++) segs.push_back(p.segments()[i]);
+	for (double x : {4.2, 4.4})
+	{
+		segs.emplace_back(TPoint2D(x, 0.3), TPoint2D(x, 1.6));
+		segs.emplace_back(TPoint2D(x, 2.5), TPoint2D(x, 4.3));
+	}
+	const Structure s = buildStructure(grid, segs, {});
+	ASSERT_EQ(s.doors.size(), 1u);
+	EXPECT_NEAR(s.doors[0].width_m, 0.9, 0.2);
+	ASSERT_EQ(s.rooms.size(), 2u);
+	EXPECT_NE(s.doors[0].room_a, s.doors[0].room_b);
+	EXPECT_GT(s.doors[0].room_a, 0);
+	EXPECT_GT(s.doors[0].room_b, 0);
+}

@@ -195,8 +195,21 @@ bool segmentsCross(const Candidate& x, const Candidate& y)
 	return d1 * d2 < 0 && d3 * d4 < 0;
 }
 
-/** Greedy: narrowest (by score) first; each end once; no two crossing. */
-std::vector<Candidate> choose(std::vector<Candidate> cands)
+/** Two doors across one gap from the two faces of a thick wall (each face
+ * vectorized as its own wall line): nearly parallel, side by side, their
+ * middles within `apart` cells. Both would cut off the sliver between them
+ * and neither would separate two rooms. */
+bool twins(const Candidate& x, const Candidate& y, double apart)
+{
+	const CellPoint dx = unit(x.pa, x.pb), dy = unit(y.pa, y.pb);
+	if (std::abs(dot(dx, dy)) < std::cos(20 * M_PI / 180)) return false;
+	const CellPoint mx = (x.pa + x.pb) * 0.5, my = (y.pa + y.pb) * 0.5;
+	return dist(mx, my) <= apart;
+}
+
+/** Greedy: narrowest (by score) first; each end once; no two crossing, no
+ * twins (the narrower one stays). */
+std::vector<Candidate> choose(std::vector<Candidate> cands, double twin_cells)
 {
 	std::stable_sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) { return x.score < y.score; });
 	std::vector<Candidate> chosen;
@@ -205,7 +218,9 @@ std::vector<Candidate> choose(std::vector<Candidate> cands)
 	for (const Candidate& c : cands)
 	{
 		if (isUsed(c.a) || isUsed(c.b)) continue;
-		if (std::any_of(chosen.begin(), chosen.end(), [&](const Candidate& d) { return segmentsCross(c, d); })) continue;
+		if (std::any_of(chosen.begin(), chosen.end(),
+				[&](const Candidate& d) { return segmentsCross(c, d) || twins(c, d, twin_cells); }))
+			continue;
 		chosen.push_back(c);
 		used.push_back(c.a);
 		if (c.b != kNew) used.push_back(c.b);
@@ -237,7 +252,9 @@ size_t vertexOnEdge(CellGraph& g, const CellPoint& p)
 
 std::vector<CellDoor> doorCandidates(const CellMap& map, CellGraph& g, const StructureOptions& o)
 {
-	const std::vector<Candidate> chosen = choose(Finder(map, g, o).all());
+	// Twins: the faces of a wall up to snap_cells + 1 apart (what the graph
+	// snaps across).
+	const std::vector<Candidate> chosen = choose(Finder(map, g, o).all(), o.snap_cells + 1);
 	std::vector<CellDoor> doors;
 	for (const Candidate& c : chosen) doors.push_back({c.a, c.b == kNew ? vertexOnEdge(g, c.pb) : c.b});
 	return doors;
