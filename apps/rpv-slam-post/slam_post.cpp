@@ -140,6 +140,7 @@ void checkExtraFormats(const std::vector<std::string>& extra_formats, bool struc
 	for (size_t i = 0; i < extra_formats.size(); i++)
 	{
 		const std::string& ext = extra_formats[i];
+		io::checkExtension("--formats", ext);  // never a path: the file stays in OUTDIR
 		const std::string file = "NAME." + ext;
 		const io::OutputFormat f = io::outputFormatOf(file);  // InputError for an unknown extension
 		std::string low = "." + ext;

@@ -194,6 +194,21 @@ TEST(Convert, WritesEveryOutputOfTheJob)
 	EXPECT_TRUE(out.structure.has_value());
 }
 
+TEST(Convert, FormatsAreExtensionsNeverPaths)
+{
+	for (const char* bad : {"../evil.csv", "a/b.csv", ".csv", "csv.", "", "x..csv", "c sv"})
+	{
+		OutputPlan plan;
+		plan.out_dir = "out";
+		plan.formats = {bad};
+		EXPECT_THROW(planJobs({"m.yaml"}, plan), InputError) << bad;
+	}
+	OutputPlan ok;
+	ok.out_dir = "out";
+	ok.formats = {"building.yaml", "csv"};
+	EXPECT_EQ(planJobs({"m.yaml"}, ok).at(0).outputs.size(), 2u);
+}
+
 TEST(Convert, ARouteGraphNeedsTheStructureStage)
 {
 	EXPECT_THROW(checkStructureOutputs({"a.csv", "b/c.route.geojson"}, false), InputError);

@@ -473,7 +473,8 @@ TEST(RpvSlamPost, FormatsAddTheFilesOfOtherTools)
 	// Unknown, standard or structure-needing formats without the structure: exit 2, nothing written.
 	for (const auto& [formats, mention] : std::vector<std::pair<std::string, std::string>>{
 			 {"yaml", "unknown output extension"}, {"csv", "'csv' is written anyway"},
-			 {"sdf,sdf", "'sdf' is given twice"}, {"route.geojson", "needs the structure stage"}})
+			 {"sdf,sdf", "'sdf' is given twice"}, {"route.geojson", "needs the structure stage"},
+			 {"../x.sdf", "is not a file extension"}})
 	{
 		std::vector<std::string> args{d / "kf.simplemap.gz", "-o", d / "bad", "--formats", formats};
 		if (formats == "route.geojson") args.push_back("--no-structure");

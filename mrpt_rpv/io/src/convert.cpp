@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -277,8 +278,18 @@ std::vector<std::string> expandInputs(
 	return out;
 }
 
+void checkExtension(const std::string& what, const std::string& ext)
+{
+	const bool plain = !ext.empty() && ext.front() != '.' && ext.back() != '.' && ext.find("..") == std::string::npos &&
+					   std::all_of(ext.begin(), ext.end(), [](unsigned char c) { return std::isalnum(c) || c == '.'; });
+	if (!plain)
+		throw InputError(what, "'" + ext + "' is not a file extension (letters, digits and inner dots, e.g. csv, building.yaml)");
+}
+
 std::vector<ConvertJob> planJobs(const std::vector<std::string>& inputs, const OutputPlan& plan)
 {
+	if (!plan.out_dir.empty())
+		for (const auto& f : plan.formats) checkExtension("--formats", f);
 	std::vector<ConvertJob> jobs;
 	for (const auto& in : inputs) jobs.push_back(jobFor(in, plan));
 	checkJobs(jobs, plan.other_inputs);

@@ -47,8 +47,14 @@ std::vector<std::string> expandInputs(
 	const std::vector<std::string>& inputs, bool with_images,
 	std::vector<std::string>* notes = nullptr);
 
+/** Throws InputError(what, ...) unless `ext` is a plain file extension
+ * without its leading dot: letters, digits and inner dots ("csv",
+ * "building.yaml"; never "../x" or a path). */
+void checkExtension(const std::string& what, const std::string& ext);
+
 /** One job per input. Throws InputError for an unknown output or plot
- * extension, no output at all, an output that is also an input (a map or
+ * extension, a --formats entry that is no plain extension (checkExtension()),
+ * no output at all, an output that is also an input (a map or
  * one of plan.other_inputs, see sameFile()), or two outputs that are one
  * file (e.g. several inputs and an -o without "{name}"). "{name}" is
  * replaced once: a map named "{name}" gives outputs named "{name}". */
