@@ -6,7 +6,8 @@
 #   build dir build-asan; runs the whole test suite but the hostile one
 #   (it caps the apps' address space, which ASan cannot run in) and the tests
 #   of tests/bench's ground-truth generators (not the product): neither is
-#   built (RPV_BUILD_HOSTILE_TESTS, RPV_BUILD_GT_TESTS = OFF).
+#   built (RPV_BUILD_HOSTILE_TESTS, RPV_BUILD_GT_TESTS = OFF), nor the two
+#   paper-mode convergence tests of lse_arena (100 s each under ASan).
 # tsan: ThreadSanitizer, build dir build-tsan; runs the parallel
 #   code's tests: every test of tests/vectorize_test.cpp and
 #   tests/enhanced_test.cpp (the enhanced mode runs its tiles on threads)
@@ -59,6 +60,11 @@ export LDFLAGS="-fsanitize=$sanitize"
 # (RLIMIT_AS), which AddressSanitizer's shadow memory cannot live with; it
 # runs in the normal build's ctest only.
 filter=(-LE hostile)
+# The two paper-mode convergence tests of lse_arena (tests/lse_arena_test.cpp:
+# the paper's algorithm run to its best sketch, 10 s in the normal build) take
+# 100 s each under ASan and add no code path the other paper-mode tests do not
+# run: they run in the normal build's ctest only.
+if [ "$kind" = asan ]; then filter+=(-E '^LseArena\.PaperMode'); fi
 if [ "$kind" = tsan ]; then
 	suites=$(grep -hoE '^TEST(_P|_F)?\(([A-Za-z0-9_]+)' tests/vectorize_test.cpp tests/enhanced_test.cpp |
 		sed 's/.*(//' | sort -u | paste -sd'|')
