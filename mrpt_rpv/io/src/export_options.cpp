@@ -37,7 +37,6 @@ std::vector<IniKey<O>> defs()
 
 const std::vector<std::string> kKinds = {"rooms", "walls", "doors", "obstacles"};
 
-bool finiteIn(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 /** A name other tools take as it is: letters, digits, '_', '-', '.', '/'. */
 bool plainName(const std::string& s)
@@ -71,9 +70,7 @@ const std::vector<std::string>& ExportOptions::keys()
 
 std::vector<std::pair<std::string, std::string>> ExportOptions::values() const
 {
-	std::vector<std::pair<std::string, std::string>> out;
-	for (const auto& d : defs()) out.emplace_back(d.name, d.get(*this));
-	return out;
+	return iniValues(*this, defs());
 }
 
 std::vector<double> ExportOptions::wallRgba() const

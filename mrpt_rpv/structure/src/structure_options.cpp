@@ -32,7 +32,6 @@ std::vector<IniKey<O>> defs()
 	};
 }
 
-bool finiteIn(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 }  // namespace
 
 void StructureOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& source, const std::string& section)
@@ -53,9 +52,7 @@ const std::vector<std::string>& StructureOptions::keys()
 
 std::vector<std::pair<std::string, std::string>> StructureOptions::values() const
 {
-	std::vector<std::pair<std::string, std::string>> out;
-	for (const auto& d : defs()) out.emplace_back(d.name, d.get(*this));
-	return out;
+	return iniValues(*this, defs());
 }
 
 void StructureOptions::validate() const

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace mrpt_rpv::detail
@@ -146,6 +147,18 @@ std::vector<std::string> iniKeyNames(const std::vector<IniKey<T>>& defs)
 	for (const auto& d : defs) out.push_back(d.name);
 	return out;
 }
+
+/** (key, value as saveIni() writes it) for every key of `defs`, in order. */
+template <typename T>
+std::vector<std::pair<std::string, std::string>> iniValues(const T& o, const std::vector<IniKey<T>>& defs)
+{
+	std::vector<std::pair<std::string, std::string>> out;
+	for (const auto& d : defs) out.emplace_back(d.name, d.get(o));
+	return out;
+}
+
+/** v is finite and in [lo, hi]. */
+inline bool finiteIn(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 inline void requireOption(bool ok, const char* key, const std::string& what)
 {
