@@ -35,13 +35,6 @@ std::vector<TPoint2D> atLeastThree(std::vector<TPoint2D> pts)
 	return pts;
 }
 
-std::vector<TPoint2D> chainOut(const ExportData& d, const std::vector<size_t>& chain)
-{
-	std::vector<TPoint2D> pts;
-	for (size_t v : chain) pts.push_back(d.frame.apply(d.structure->graph.vertices[v]));
-	return pts;
-}
-
 void addRooms(const ExportData& d, const ExportOptions& o, std::vector<Shape>& out)
 {
 	if (!d.structure) return;
@@ -55,7 +48,7 @@ void addWalls(const ExportData& d, const ExportOptions& o, std::vector<Shape>& o
 	size_t n = 0;
 	if (d.structure)
 		for (const auto& chain : d.structure->graph.chains)
-			out.push_back({"wall_" + std::to_string(++n), atLeastThree(chainOut(d, chain)), false, o.nav2_wall_value});
+			out.push_back({"wall_" + std::to_string(++n), atLeastThree(detail::chainPoints(d, chain)), false, o.nav2_wall_value});
 	else
 		for (const auto& s : d.frame.apply(d.segments))
 			out.push_back({"wall_" + std::to_string(++n), atLeastThree({s.point1, s.point2}), false, o.nav2_wall_value});
@@ -104,19 +97,17 @@ void writeShape(std::ostream& o, const Shape& s, const std::string& frame)
 }
 
 // --- the route graph -----------------------------------------------------------
-nlohmann::json xy(const TPoint2D& p) { return nlohmann::json::array({roundNano(p.x), roundNano(p.y)}); }
-
 nlohmann::json node(unsigned id, const TPoint2D& p, const std::string& frame, nlohmann::json metadata)
 {
 	return {{"type", "Feature"}, {"properties", {{"id", id}, {"frame", frame}, {"metadata", std::move(metadata)}}},
-		{"geometry", {{"type", "Point"}, {"coordinates", xy(p)}}}};
+		{"geometry", {{"type", "Point"}, {"coordinates", detail::xy(p)}}}};
 }
 
 nlohmann::json edge(unsigned id, unsigned from, unsigned to, const TPoint2D& a, const TPoint2D& b, size_t door)
 {
 	return {{"type", "Feature"},
 		{"properties", {{"id", id}, {"startid", from}, {"endid", to}, {"metadata", {{"door", door + 1}}}}},
-		{"geometry", {{"type", "LineString"}, {"coordinates", nlohmann::json::array({xy(a), xy(b)})}}}};
+		{"geometry", {{"type", "LineString"}, {"coordinates", nlohmann::json::array({detail::xy(a), detail::xy(b)})}}}};
 }
 
 nlohmann::json routeGraph(const ExportData& d, const std::string& frame)

@@ -20,9 +20,17 @@ namespace mrpt_rpv::io::detail
 using nlohmann::json;
 using mrpt::math::TPoint2D;
 
+json xy(const TPoint2D& p) { return json::array({roundNano(p.x), roundNano(p.y)}); }
+
+std::vector<TPoint2D> chainPoints(const ExportData& d, const std::vector<size_t>& chain)
+{
+	std::vector<TPoint2D> pts;
+	for (size_t v : chain) pts.push_back(d.frame.apply(d.structure->graph.vertices[v]));
+	return pts;
+}
+
 namespace
 {
-json xy(const TPoint2D& p) { return json::array({roundNano(p.x), roundNano(p.y)}); }
 
 json lineString(const std::vector<TPoint2D>& pts)
 {
@@ -50,13 +58,6 @@ json polygonJson(const ExportData& d, const Polygon& poly)
 json feature(json geometry, json properties)
 {
 	return {{"type", "Feature"}, {"geometry", std::move(geometry)}, {"properties", std::move(properties)}};
-}
-
-std::vector<TPoint2D> chainPoints(const ExportData& d, const std::vector<size_t>& chain)
-{
-	std::vector<TPoint2D> pts;
-	for (size_t v : chain) pts.push_back(d.frame.apply(d.structure->graph.vertices[v]));
-	return pts;
 }
 
 double polylineLength(const std::vector<TPoint2D>& pts)

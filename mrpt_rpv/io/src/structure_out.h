@@ -50,6 +50,11 @@ std::vector<mrpt::math::TSegment2D> doorSegments(const Structure& s);
 /** Where a door's two jambs meet: its middle. */
 mrpt::math::TPoint2D doorMiddle(const Structure& s, const Door& d);
 
+/** [x, y] of a GeoJSON coordinate (roundNano()). */
+nlohmann::json xy(const mrpt::math::TPoint2D& p);
+/** The vertices of a wall chain of d.structure, in the output frame. */
+std::vector<mrpt::math::TPoint2D> chainPoints(const ExportData& d, const std::vector<size_t>& chain);
+
 /** A ring in the output frame, orientation kept (the frame is rigid). */
 std::vector<mrpt::math::TPoint2D> ringOut(const ExportData& d, const std::vector<mrpt::math::TPoint2D>& ring);
 
