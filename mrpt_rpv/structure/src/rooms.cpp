@@ -148,9 +148,10 @@ cv::Mat nearBarrier(const cv::Mat& barrier)
 	return near;
 }
 
-/** Per region: 4-neighbour sides of its cells on barriers (or on unknown
- * cells within 2 cells of one: the band of uncertain cells many maps draw
- * along their walls) and on unknown space (or the grid's edge). Unknown
+/** Per region: 4-neighbour sides of its cells on `near_barrier` cells
+ * (nearBarrier(): the barriers, and unknown cells within 2 cells of one,
+ * the band of uncertain cells many maps draw along their walls) and on
+ * unknown space (or the grid's edge). Unknown
  * pockets of the region itself (cells the laser did not reach inside it:
  * fillPockets() gave them to it in `grown`) are not its boundary: a
  * cluttered office is still closed. */
@@ -159,14 +160,13 @@ struct Boundary
 	std::vector<size_t> barrier, unknown;
 };
 
-Boundary boundaryOf(const CellMap& m, const cv::Mat& labels, const cv::Mat& grown, const cv::Mat& barrier, int n)
+Boundary boundaryOf(const CellMap& m, const cv::Mat& labels, const cv::Mat& grown, const cv::Mat& near_barrier, int n)
 {
 	Boundary b{std::vector<size_t>(size_t(n), 0), std::vector<size_t>(size_t(n), 0)};
 	const int W = labels.cols, H = labels.rows;
 	const int32_t* l = labels.ptr<int32_t>(0);
 	const int32_t* own = grown.ptr<int32_t>(0);
-	const cv::Mat near = nearBarrier(barrier);
-	const uint8_t* bar = near.ptr<uint8_t>(0);
+	const uint8_t* bar = near_barrier.ptr<uint8_t>(0);
 	const uint8_t* cls = m.classes().ptr<uint8_t>(0);
 	int nb[4];
 	for (int y = 0, i = 0; y < H; y++)
@@ -247,10 +247,11 @@ class Partition
 	{
 		const int reach = int(std::ceil(m_o.snap_cells)) + 2;
 		// Rooms reach the walls over the walls' halo of unknown cells too.
-		const cv::Mat halo = nearBarrier(m_barrier) & (m_map.classes() == CellMap::kUnknown);
+		const cv::Mat near = nearBarrier(m_barrier);
+		const cv::Mat halo = near & (m_map.classes() == CellMap::kUnknown);
 		cv::Mat grown = growOverBarriers(m_labels, m_barrier | halo, m_lines, reach);
 		fillPockets(m_map, m_barrier, grown);
-		const Boundary b = boundaryOf(m_map, m_labels, grown, m_barrier, m_n);
+		const Boundary b = boundaryOf(m_map, m_labels, grown, near, m_n);
 		std::vector<int> final_id = mergeAndFilter(grown, b);
 		return relabel(grown, final_id, b);
 	}
