@@ -71,26 +71,6 @@ std::string pngDataUri(const cv::Mat& img)
 }
 
 
-/** Bounding box, output frame, of the grid and the segments. */
-struct Box
-{
-	double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-	void add(const mrpt::math::TPoint2D& p)
-	{
-		x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-	}
-};
-
-Box outputBox(const ExportData& d, const std::vector<mrpt::math::TSegment2D>& segs)
-{
-	const auto& g = *d.grid;
-	Box b;
-	for (double x : {double(g.getXMin()), double(g.getXMax())})
-		for (double y : {double(g.getYMin()), double(g.getYMax())}) b.add(d.frame.apply({x, y}));
-	for (const auto& s : segs) b.add(s.point1), b.add(s.point2);
-	return b;
-}
-
 void svgImage(std::ostream& o, const ExportData& d)
 {
 	const auto& g = *d.grid;
@@ -117,7 +97,7 @@ void svgDocument(std::ostream& o, const ExportData& d)
 {
 	const auto segs = d.frame.apply(d.segments);
 	const double res = d.grid->getResolution();
-	Box b = outputBox(d, segs);
+	OutputBox b = outputBox(d, segs);
 	const double margin = 2 * res, w = b.x1 - b.x0 + 2 * margin, h = b.y1 - b.y0 + 2 * margin;
 	const double px_per_m = std::clamp(1000.0 / std::max(w, h), 1.0 / res, 8.0 / res);
 	o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -138,6 +118,21 @@ void svgDocument(std::ostream& o, const ExportData& d)
 
 namespace detail
 {
+void OutputBox::add(const mrpt::math::TPoint2D& p)
+{
+	x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+}
+
+OutputBox outputBox(const ExportData& d, const std::vector<mrpt::math::TSegment2D>& segs)
+{
+	const auto& g = *d.grid;
+	OutputBox b;
+	for (double x : {double(g.getXMin()), double(g.getXMax())})
+		for (double y : {double(g.getYMin()), double(g.getYMax())}) b.add(d.frame.apply({x, y}));
+	for (const auto& s : segs) b.add(s.point1), b.add(s.point2);
+	return b;
+}
+
 std::string svgNumber(double v)
 {
 	std::ostringstream s;

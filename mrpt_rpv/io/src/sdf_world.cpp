@@ -83,18 +83,18 @@ void extend(const WallGraph& g, const std::vector<std::vector<size_t>>& at, std:
 	}
 }
 
-struct Box
+struct WallBox
 {
 	TPoint2D centre;
 	double length = 0, yaw = 0;
 };
 
 /** The box of a run in the output frame: half a thickness past joined ends. */
-Box boxOf(const ExportData& d, const TSegment2D& s, bool joined1, bool joined2, double thickness)
+WallBox boxOf(const ExportData& d, const TSegment2D& s, bool joined1, bool joined2, double thickness)
 {
 	const TPoint2D a = d.frame.apply(s.point1), b = d.frame.apply(s.point2);
 	const double len = std::hypot(b.x - a.x, b.y - a.y);
-	Box box;
+	WallBox box;
 	box.yaw = std::atan2(b.y - a.y, b.x - a.x);
 	const double e1 = joined1 ? thickness / 2 : 0, e2 = joined2 ? thickness / 2 : 0;
 	box.length = len + e1 + e2;
@@ -129,7 +129,7 @@ std::string material(const ExportOptions& o)
 	return m + "</material>";
 }
 
-void boxLink(std::ostream& o, size_t i, const Box& b, const ExportOptions& opt, const std::string& mat)
+void boxLink(std::ostream& o, size_t i, const WallBox& b, const ExportOptions& opt, const std::string& mat)
 {
 	const std::string size = triple(b.length, opt.wall_thickness, opt.wall_height);
 	const std::string geometry = "<geometry><box><size>" + size + "</size></box></geometry>";
@@ -144,18 +144,9 @@ void boxLink(std::ostream& o, size_t i, const Box& b, const ExportOptions& opt, 
 /** The ground plane, under the grid's extent (output frame) with a margin. */
 void ground(std::ostream& o, const ExportData& d)
 {
-	double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-	if (d.grid)
-	{
-		x0 = y0 = std::numeric_limits<double>::max();
-		x1 = y1 = -x0;
-		for (double x : {d.grid->getXMin(), d.grid->getXMax()})
-			for (double y : {d.grid->getYMin(), d.grid->getYMax()})
-			{
-				const TPoint2D p = d.frame.apply(TPoint2D(x, y));
-				x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
-			}
-	}
+	detail::OutputBox b{0, 0, 0, 0};
+	if (d.grid) b = detail::outputBox(d, {});
+	const double x0 = b.x0, y0 = b.y0, x1 = b.x1, y1 = b.y1;
 	const std::string plane = "<geometry><plane><normal>0 0 1</normal><size>" + detail::plainNumber(x1 - x0 + 10) +
 							  " " + detail::plainNumber(y1 - y0 + 10) + "</size></plane></geometry>";
 	o << "    <model name=\"ground_plane\">\n      <static>true</static>\n"
@@ -176,9 +167,9 @@ void sun(std::ostream& o)
 }
 
 /** The boxes: one per run of the structure, or one per segment. */
-std::vector<Box> boxesOf(const ExportData& d, const ExportOptions& opt)
+std::vector<WallBox> boxesOf(const ExportData& d, const ExportOptions& opt)
 {
-	std::vector<Box> boxes;
+	std::vector<WallBox> boxes;
 	if (d.structure)
 		for (const WallRun& r : straightWallRuns(d.structure->graph, opt.merge_tolerance))
 		{
@@ -224,7 +215,7 @@ void writeSdfWorld(const std::string& path, const ExportData& data)
 {
 	const ExportOptions opt = data.export_options ? *data.export_options : ExportOptions{};
 	opt.validate();
-	const std::vector<Box> boxes = boxesOf(data, opt);
+	const std::vector<WallBox> boxes = boxesOf(data, opt);
 	const std::string mat = material(opt);
 	writeTextAtomically(path, [&](std::ostream& o) {
 		o << "<?xml version=\"1.0\"?>\n<!-- " << commentText(data.tool.empty() ? "mrpt_rpv" : data.tool) << ": "

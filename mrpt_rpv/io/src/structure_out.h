@@ -29,6 +29,15 @@ void svgStructure(std::ostream& o, const ExportData& data);
 void pngStructure(cv::Mat& img, const ExportData& data, int k);
 
 // --- shared with picture.cpp (defined there) -----------------------------
+/** A bounding box in the output frame. */
+struct OutputBox
+{
+	double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+	void add(const mrpt::math::TPoint2D& p);
+};
+/** The box of data.grid's corners (needs a grid) and of `segs` (output frame). */
+OutputBox outputBox(const ExportData& d, const std::vector<mrpt::math::TSegment2D>& segs);
+
 /** A coordinate in the SVG outputs: 12 significant digits of roundNano(v). */
 std::string svgNumber(double v);
 /** `<g id=ID stroke=COLOUR stroke-width=WIDTH ...>` with one `<line>` per segment. */
