@@ -583,17 +583,6 @@ TEST(ExportOptions, LoadedFromAFileWithItsName)
 	EXPECT_NE(exportOptionsIni(ExportOptions{}).find("[EXPORT]"), std::string::npos);
 }
 
-TEST(Outputs, ToolFormatsByExtension)
-{
-	EXPECT_EQ(outputFormatOf("a.sdf"), OutputFormat::SdfWorld);
-	EXPECT_EQ(outputFormatOf("a.WORLD"), OutputFormat::SdfWorld);
-	EXPECT_EQ(outputFormatOf("a.building.yaml"), OutputFormat::RmfBuilding);
-	EXPECT_EQ(outputFormatOf("a.nav2.yaml"), OutputFormat::Nav2Zones);
-	EXPECT_EQ(outputFormatOf("a.route.geojson"), OutputFormat::RouteGraph);
-	EXPECT_EQ(outputFormatOf("route.geojson"), OutputFormat::GeoJson);	// nothing before the extension
-	EXPECT_THROW(outputFormatOf("a.yaml"), InputError);
-	EXPECT_THROW(outputFormatOf(".building.yaml"), InputError);
-}
 }  // namespace
 
 namespace

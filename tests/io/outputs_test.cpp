@@ -72,7 +72,13 @@ TEST(Outputs, FormatByExtension)
 	EXPECT_EQ(outputFormatOf("a.3Dscene"), OutputFormat::Scene);
 	EXPECT_EQ(outputFormatOf("a.3dscene"), OutputFormat::Scene);
 	EXPECT_EQ(outputFormatOf("a.json"), OutputFormat::Report);
-	for (const char* bad : {"a.txt", "a", "a.csv.bak", ".csv"})
+	EXPECT_EQ(outputFormatOf("a.sdf"), OutputFormat::SdfWorld);
+	EXPECT_EQ(outputFormatOf("a.WORLD"), OutputFormat::SdfWorld);
+	EXPECT_EQ(outputFormatOf("a.building.yaml"), OutputFormat::RmfBuilding);
+	EXPECT_EQ(outputFormatOf("a.nav2.yaml"), OutputFormat::Nav2Zones);
+	EXPECT_EQ(outputFormatOf("a.route.geojson"), OutputFormat::RouteGraph);
+	EXPECT_EQ(outputFormatOf("route.geojson"), OutputFormat::GeoJson);	// nothing before the extension
+	for (const char* bad : {"a.txt", "a", "a.csv.bak", ".csv", "a.yaml", ".building.yaml"})
 		EXPECT_THROW(outputFormatOf(bad), InputError) << bad;
 	EXPECT_THROW(checkPlotPath("p.jpg"), InputError);
 	EXPECT_NO_THROW(checkPlotPath("p.svg"));
