@@ -225,6 +225,9 @@ TEST(Structure, OptionsAreStrictAndValidated)
 		EXPECT_NE(std::string(e.what()).find("door_max_width"), std::string::npos);
 	}
 	w = StructureOptions();
+	w.door_room_area = -1;
+	EXPECT_THROW(w.validate(), std::invalid_argument);
+	w = StructureOptions();
 	w.snap_cells = std::nan("");
 	EXPECT_THROW(buildStructure(flatGrid(4, 4, 0.05, 1.0f), {}, w), std::invalid_argument);
 	mrpt::config::CConfigFileMemory out;
@@ -318,6 +321,34 @@ TEST(Structure, FurnitureOutlinesMakeNoDoors)
 	// A real door (two wall stubs of the building) is still found.
 	const Plan two = twoRooms();
 	EXPECT_EQ(buildStructure(drawPlan(two, 0.05), two.segments(), {}).doors.size(), 1u);
+}
+
+TEST(Structure, ADoorMustSeparateTwoRegionsOfDoorRoomArea)
+{
+	// A 3 x 4 m room with a nook of 1.6 x 1.2 m in a corner behind two wall
+	// stubs of the building (one from the left wall, one from the floor),
+	// 0.7 m apart: a door-wide gap of aligned jambs. Below door_room_area
+	// (2 m^2 by default) the nook stays part of the room -- the common case
+	// in robot maps is furniture against a wall -- and with a smaller
+	// door_room_area it is a room of its own behind a door.
+	Plan p;
+	p.size_x = 3.6, p.size_y = 4.6;
+	p.walls = {{0.3, 0.3, 3.3, 0.3}, {3.3, 0.3, 3.3, 4.3}, {3.3, 4.3, 0.3, 4.3}, {0.3, 4.3, 0.3, 0.3},
+		{0.3, 1.5, 1.2, 1.5}, {1.9, 0.3, 1.9, 1.5}};
+	p.free_boxes = {{0.3, 0.3, 3.3, 4.3}};
+	const auto grid = drawPlan(p, 0.05);
+	const Structure s = buildStructure(grid, p.segments(), {});
+	EXPECT_TRUE(s.doors.empty()) << s.doors.size() << " doors";
+	EXPECT_EQ(s.rooms.size(), 1u);
+	StructureOptions small;
+	small.door_room_area = 1.0;
+	const Structure nook = buildStructure(grid, p.segments(), small);
+	ASSERT_EQ(nook.doors.size(), 1u);
+	EXPECT_NEAR(nook.doors[0].width_m, 0.7, 0.1);
+	ASSERT_EQ(nook.rooms.size(), 2u);
+	const double smaller = std::min(nook.rooms[0].area_m2, nook.rooms[1].area_m2);
+	EXPECT_GT(smaller, 1.2);
+	EXPECT_LT(smaller, 2.5);
 }
 
 TEST(Structure, AThickWallSeenAsTwoFacesHasOneDoor)

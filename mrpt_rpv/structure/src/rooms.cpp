@@ -217,6 +217,7 @@ class Partition
 	Partition(const CellMap& m, const CellGraph& g, const StructureOptions& o)
 		: m_map(m), m_g(g), m_o(o),
 		  m_min_cells(size_t(std::ceil(o.min_room_area / (m.frame().resolution * m.frame().resolution)))),
+		  m_door_cells(size_t(std::ceil(o.door_room_area / (m.frame().resolution * m.frame().resolution)))),
 		  m_open_cells(o.open_area / (m.frame().resolution * m.frame().resolution))
 	{
 	}
@@ -260,7 +261,7 @@ class Partition
 	const CellMap& m_map;
 	const CellGraph& m_g;
 	const StructureOptions& m_o;
-	size_t m_min_cells;
+	size_t m_min_cells, m_door_cells;
 	double m_open_cells;
 	cv::Mat m_lines, m_barrier, m_labels;
 	int m_n = 0;
@@ -269,7 +270,7 @@ class Partition
 	bool separates(const CellDoor& d) const
 	{
 		const auto [l, r] = doorSides(m_g, d, m_labels);
-		return l > 0 && r > 0 && l != r && m_sizes[size_t(l)] >= m_min_cells && m_sizes[size_t(r)] >= m_min_cells;
+		return l > 0 && r > 0 && l != r && m_sizes[size_t(l)] >= m_door_cells && m_sizes[size_t(r)] >= m_door_cells;
 	}
 
 	/** Per region its room (its own label, a neighbour's, or 0). */

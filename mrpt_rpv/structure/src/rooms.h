@@ -26,7 +26,7 @@ struct RoomLabels
 
 /** The free cells cut by the barriers -- wall cells, the wall graph's
  * edges and the doors, each drawn as an 8-connected line -- into 4-connected
- * regions; doors that do not separate two regions of at least min_room_area
+ * regions; doors that do not separate two regions of at least door_room_area
  * are dropped (from `doors`) and the regions made again; regions smaller
  * than min_room_area join the neighbour they touch most; regions bounded
  * less than room_wall_fraction by barriers and smaller than open_area are

@@ -26,6 +26,7 @@ std::vector<IniKey<O>> defs()
 		iniKey("door_align_deg", &O::door_align_deg, "a door runs along the wall it ends within this, deg"),
 		iniKey("door_jamb_walls", &O::door_jamb_walls, "a jamb's connected walls are this long in all, m"),
 		iniKey("min_room_area", &O::min_room_area, "smaller free regions join a neighbouring room, m^2"),
+		iniKey("door_room_area", &O::door_room_area, "a door separates two free regions this large, m^2"),
 		iniKey("room_wall_fraction", &O::room_wall_fraction, "regions bounded less by walls than this and ..."),
 		iniKey("open_area", &O::open_area, "... smaller than this (m^2) are not rooms (ray fans)"),
 		iniKey("polygon_tolerance_cells", &O::polygon_tolerance_cells, "polygons follow the cells within this, cells"),
@@ -67,6 +68,7 @@ void StructureOptions::validate() const
 	requireOption(finiteIn(door_align_deg, 0, 90), "door_align_deg", "must be in [0, 90] degrees");
 	requireOption(finiteIn(door_jamb_walls, 0, 1e6), "door_jamb_walls", "must be in [0, 1e6] m");
 	requireOption(finiteIn(min_room_area, 0, 1e6), "min_room_area", "must be in [0, 1e6] m^2");
+	requireOption(finiteIn(door_room_area, 0, 1e6), "door_room_area", "must be in [0, 1e6] m^2");
 	requireOption(finiteIn(room_wall_fraction, 0, 1), "room_wall_fraction", "must be in [0, 1]");
 	requireOption(finiteIn(open_area, 0, 1e9), "open_area", "must be in [0, 1e9] m^2");
 	requireOption(finiteIn(polygon_tolerance_cells, 0, 100), "polygon_tolerance_cells", "must be in [0, 100] cells");

@@ -53,6 +53,11 @@ struct StructureOptions : public mrpt::config::CLoadableOptions
 	/** Free regions smaller than this (m^2) join the neighbouring room they
 	 * touch most (or are left out without one). */
 	double min_room_area = 1.0;
+	/** A door stays only where it separates two free regions of at least
+	 * this area each (m^2): gaps between furniture and walls, which cut
+	 * off pieces of a room, make no doors (regions enclosed by walls alone
+	 * are rooms down to min_room_area). */
+	double door_room_area = 2.0;
 	/** A region whose boundary is less than this fraction walls and doors
 	 * (the rest unexplored) and that is smaller than open_area is not a
 	 * room: fans of laser rays through gaps into the unknown. */
