@@ -228,6 +228,40 @@ TEST(Enhanced, CancelAndTimeLimitReturnPromptly)
 	EXPECT_EQ(full.trace.back().generation, full.generations);
 }
 
+TEST(Enhanced, ATimeLimitLeavesSolidAreasUndoneNotTheWalls)
+{
+	// Left: a solid occupied block of 32 x 4 tiles (maps that save unknown
+	// space as occupied have one around the building), which the evolution
+	// hatches line by line, for seconds. Right: a room of 2-cell walls. The
+	// tiles along wall edges go first, so when max_seconds stops the run,
+	// the room is done: before, the tiles with most wall cells went first
+	// and the room was never started.
+	const int W = 1100, H = 128, block = 1024;
+	auto g = rpv_test::makeGrid(W, H, 0.05, 0, 0, 1.0f);
+	auto room = rpv_test::makeGrid(W, H, 0.05, 0, 0, 1.0f);
+	for (int y = 0; y < H; y++)
+		for (int x = 0; x < W; x++)
+		{
+			const bool in_block = x < block;
+			const bool wall = x >= 1040 && x <= 1090 && y >= 30 && y <= 90 &&
+							  (x <= 1041 || x >= 1089 || y <= 31 || y >= 89);
+			if (in_block || wall) rpv_test::setOcc(g, x, y, 1.0f);
+			if (wall) rpv_test::setOcc(room, x, y, 1.0f);
+		}
+	Options o;
+	o.tile_size = 32;
+	o.tile_margin = 6;
+	o.threads = 1;
+	o.max_seconds = 2;
+	const Result r = vectorize(g, o);
+	ASSERT_EQ(r.stop_reason, StopReason::MaxSeconds) << "the block must take longer than the limit: " << r.summary();
+	std::vector<mrpt::math::TSegment2D> right;
+	for (const auto& s : r.segments)
+		if (std::min(s.point1.x, s.point2.x) > (block + 4) * 0.05) right.push_back(s);
+	const Quality q = evaluateQuality(room, right);
+	EXPECT_GT(q.recall, 0.95) << q.recall << " of the room's walls with " << right.size() << " segments";
+}
+
 TEST(Enhanced, AllUnknownAndAllFreeMapsGiveNoSegments)
 {
 	for (float p : {0.5f, 1.0f})

@@ -143,23 +143,57 @@ class TiledEvolution
 	double m_improvement = 0;  // sum over finished tiles of (best - empty) fitness
 	int64_t m_last_traced = 0;
 
-	/** Largest tiles first (by wall cells; the work grows with them), so
-	 * that no core is left idle at the end waiting for one big tile. A
-	 * tile's seed is its index, so the order changes nothing in the result.
-	 * The same pass sums what the empty Program leaves unexplained: every
-	 * wall cell of every tile. */
+	/** Tiles with the most wall cells on the edge of a wall (a 4-neighbour
+	 * in the tile not a wall cell) first. For load balance: the work grows
+	 * with the wall cells, which in robot maps are nearly all edge cells, so
+	 * no core is left idle at the end waiting for one big tile. And when
+	 * max_seconds stops a run, the tiles left undone are those of solid
+	 * occupied areas (the black outside of maps that save unknown space as
+	 * occupied, where the evolution hatches the area line by line), not the
+	 * walls between rooms. A tile's seed is its index, so the order changes
+	 * nothing in the result. The same pass sums what the empty Program
+	 * leaves unexplained: every wall cell of every tile. */
 	std::vector<size_t> largestFirst()
 	{
-		std::vector<size_t> order(m_tiles.size()), work(m_tiles.size());
+		std::vector<size_t> order(m_tiles.size()), work(m_tiles.size()), edge(m_tiles.size());
 		for (size_t k = 0; k < m_tiles.size(); k++)
 		{
 			order[k] = k;
 			const std::vector<EvidenceCell> cells = m_map.cellsIn(m_tiles[k].ext);
 			work[k] = cells.size();
+			edge[k] = edgeCells(m_tiles[k].ext, cells);
 			for (const EvidenceCell& c : cells) m_empty_total += c.w;
 		}
-		std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return work[a] > work[b]; });
+		std::stable_sort(order.begin(), order.end(),
+			[&](size_t a, size_t b) { return edge[a] != edge[b] ? edge[a] > edge[b] : work[a] > work[b]; });
 		return order;
+	}
+
+	/** Cells of `cells` (inside `r`) with a 4-neighbour inside r that is
+	 * not one of them. */
+	static size_t edgeCells(const CellRect& r, const std::vector<EvidenceCell>& cells)
+	{
+		const int W = r.width(), H = r.height();
+		if (W <= 0 || H <= 0) return 0;
+		std::vector<uint8_t> wall(size_t(W) * size_t(H), 0);
+		auto index = [&](const EvidenceCell& c) {
+			return std::make_pair(int(std::lround(c.u)) - r.x0, int(std::lround(c.v)) - r.y0);
+		};
+		for (const EvidenceCell& c : cells)
+		{
+			const auto [x, y] = index(c);
+			if (x >= 0 && y >= 0 && x < W && y < H) wall[size_t(x) + size_t(y) * size_t(W)] = 1;
+		}
+		size_t n = 0;
+		for (const EvidenceCell& c : cells)
+		{
+			const auto [x, y] = index(c);
+			auto open = [&](int qx, int qy) {
+				return qx >= 0 && qy >= 0 && qx < W && qy < H && !wall[size_t(qx) + size_t(qy) * size_t(W)];
+			};
+			n += open(x + 1, y) || open(x - 1, y) || open(x, y + 1) || open(x, y - 1);
+		}
+		return n;
 	}
 
 	/** Tile k, on a worker thread. */
