@@ -50,18 +50,18 @@ TEST(Convert, PlanNamesOutputsAndRefusesCollisions)
 	EXPECT_EQ(jobs[1].outputs, (std::vector<std::string>{"out/b.csv", "res/b.svg", "res/b.json"}));
 	EXPECT_EQ(jobs[1].plot, "res/b_fit.png");
 	EXPECT_EQ(allOutputs(jobs).size(), 8u);
-	EXPECT_THROW(planJobs({"a.yaml", "b.yaml"}, {{"x.csv"}, "", "", {}}), InputError);	// same file twice
-	EXPECT_THROW(planJobs({"m/a.yaml", "n/a.yaml"}, {{"{name}.csv"}, "", "", {}}), InputError);
-	EXPECT_THROW(planJobs({"a.yaml"}, {{"x.txt"}, "", "", {}}), InputError);
-	EXPECT_THROW(planJobs({"a.yaml"}, {{}, "", "", {}}), InputError);  // no output
-	EXPECT_THROW(planJobs({"a.png"}, {{"a.png"}, "", "", {}}), InputError);	 // overwrite the input
-	EXPECT_THROW(planJobs({"a.yaml"}, {{"a.csv"}, "a.gif", "", {}}), InputError);
+	EXPECT_THROW(planJobs({"a.yaml", "b.yaml"}, {{"x.csv"}, "", "", {}, {}}), InputError);	// same file twice
+	EXPECT_THROW(planJobs({"m/a.yaml", "n/a.yaml"}, {{"{name}.csv"}, "", "", {}, {}}), InputError);
+	EXPECT_THROW(planJobs({"a.yaml"}, {{"x.txt"}, "", "", {}, {}}), InputError);
+	EXPECT_THROW(planJobs({"a.yaml"}, {{}, "", "", {}, {}}), InputError);  // no output
+	EXPECT_THROW(planJobs({"a.png"}, {{"a.png"}, "", "", {}, {}}), InputError);	 // overwrite the input
+	EXPECT_THROW(planJobs({"a.yaml"}, {{"a.csv"}, "a.gif", "", {}, {}}), InputError);
 }
 
 TEST(Convert, NameTemplateIsReplacedOnce)
 {
 	// A map named "{name}" must not make the expansion loop (issue 12, 7).
-	const auto jobs = planJobs({"m/{name}.png"}, {{"out/{name}.csv", "x_{name}_{name}.svg"}, "", "", {}});
+	const auto jobs = planJobs({"m/{name}.png"}, {{"out/{name}.csv", "x_{name}_{name}.svg"}, "", "", {}, {}});
 	ASSERT_EQ(jobs.size(), 1u);
 	EXPECT_EQ(jobs[0].outputs, (std::vector<std::string>{"out/{name}.csv", "x_{name}_{name}.svg"}));
 }
