@@ -80,7 +80,7 @@ class TiledEvolution
 	 * max_seconds and forwards a cancel. */
 	End run(const ProgressCallback& progress, Clock::time_point t0, TraceRecorder& trace)
 	{
-		const std::vector<size_t> order = largestFirst();
+		const std::vector<size_t> order = edgesFirst();
 		trace.record({0, secondsSince(t0), m_empty_total, m_empty_total});	// the empty Program
 		End end = End::Converged;
 		TileRunner::Config config;
@@ -153,7 +153,7 @@ class TiledEvolution
 	 * walls between rooms. A tile's seed is its index, so the order changes
 	 * nothing in the result. The same pass sums what the empty Program
 	 * leaves unexplained: every wall cell of every tile. */
-	std::vector<size_t> largestFirst()
+	std::vector<size_t> edgesFirst()
 	{
 		std::vector<size_t> order(m_tiles.size()), work(m_tiles.size()), edge(m_tiles.size());
 		for (size_t k = 0; k < m_tiles.size(); k++)
