@@ -487,9 +487,13 @@ TEST(RouteGraph, NodesAndEdgesFollowNav2sGeoJsonLoader)
 			EXPECT_NEAR(c[0][0].get<double>(), nodes[a].x, 1e-9);
 			EXPECT_NEAR(c[1][1].get<double>(), nodes[b].y, 1e-9);
 		}
-		EXPECT_EQ(nodes.size(), s.structure.rooms.size() + s.structure.doors.size());
-		size_t links = 0;
-		for (const Door& door : s.structure.doors) links += (door.room_a > 0) + (door.room_b > 0);
+		size_t links = 0, linked_doors = 0;
+		for (const Door& door : s.structure.doors)
+		{
+			links += (door.room_a > 0) + (door.room_b > 0);
+			linked_doors += door.room_a > 0 || door.room_b > 0;
+		}
+		EXPECT_EQ(nodes.size(), s.structure.rooms.size() + linked_doors);
 		EXPECT_EQ(edges, 2 * links);
 		// Room nodes lie in their rooms.
 		const auto rooms = rasterizeRooms(s.structure, s.map.grid);
@@ -499,6 +503,37 @@ TEST(RouteGraph, NodesAndEdgesFollowNav2sGeoJsonLoader)
 			EXPECT_EQ(rooms[size_t(cy) * s.map.grid.getSizeX() + size_t(cx)], r.id);
 		}
 	}
+}
+
+TEST(RouteGraph, ADoorWithoutRoomsIsNoNode)
+{
+	// A door between no rooms (its rooms were dropped, e.g. as ray fans)
+	// would be a node that no edge reaches.
+	const Sample& s = sample("lse_arena.yaml");
+	ASSERT_GE(s.structure.graph.vertices.size(), 2u);
+	Structure st = s.structure;
+	st.doors.push_back({0, 1, 0, 0, 0});
+	ExportData data = s.data();
+	data.structure = &st;
+	TempDir d;
+	writeOutput(d / "r.route.geojson", data);
+	std::ifstream in(d / "r.route.geojson");
+	const nlohmann::json j = nlohmann::json::parse(in);
+	std::set<unsigned> nodes, door_nodes, reached;
+	for (const auto& f : j.at("features"))
+	{
+		const auto& p = f.at("properties");
+		if (f.at("geometry").at("type") != "Point")
+		{
+			reached.insert(p.at("startid").get<unsigned>()), reached.insert(p.at("endid").get<unsigned>());
+			continue;
+		}
+		nodes.insert(p.at("id").get<unsigned>());
+		if (p.at("metadata").at("kind") == "door") door_nodes.insert(p.at("id").get<unsigned>());
+	}
+	EXPECT_EQ(nodes.size(), st.rooms.size() + st.doors.size() - 1);
+	EXPECT_EQ(door_nodes.size(), st.doors.size() - 1);
+	for (unsigned n : door_nodes) EXPECT_TRUE(reached.count(n)) << "door node " << n << " is isolated";
 }
 
 TEST(RouteGraph, NeedsTheStructure)

@@ -122,18 +122,24 @@ nlohmann::json routeGraph(const ExportData& d, const std::string& frame)
 		features.push_back(node(id++, room_p.back(), frame,
 			{{"kind", "room"}, {"room", r.id}, {"area_m2", roundNano(r.area_m2)}, {"closed", r.closed}}));
 	}
+	// A door node only for a door with a room on at least one side (one with
+	// none would be a node no edge reaches).
+	auto isRoom = [&](int room) { return room > 0 && size_t(room) <= s.rooms.size(); };
+	std::vector<unsigned> door_node(s.doors.size(), 0);
+	door_p.resize(s.doors.size());
 	for (size_t i = 0; i < s.doors.size(); i++)
 	{
-		door_p.push_back(d.frame.apply(detail::doorMiddle(s, s.doors[i])));
-		features.push_back(node(id++, door_p.back(), frame,
+		if (!isRoom(s.doors[i].room_a) && !isRoom(s.doors[i].room_b)) continue;
+		door_p[i] = d.frame.apply(detail::doorMiddle(s, s.doors[i]));
+		door_node[i] = id;
+		features.push_back(node(id++, door_p[i], frame,
 			{{"kind", "door"}, {"door", i + 1}, {"width_m", roundNano(s.doors[i].width_m)}}));
 	}
-	const unsigned first_door = unsigned(s.rooms.size());
 	for (size_t i = 0; i < s.doors.size(); i++)
 		for (int room : {s.doors[i].room_a, s.doors[i].room_b})
 		{
-			if (room <= 0 || size_t(room) > s.rooms.size()) continue;
-			const unsigned rn = unsigned(room - 1), dn = first_door + unsigned(i);
+			if (!isRoom(room)) continue;
+			const unsigned rn = unsigned(room - 1), dn = door_node[i];
 			features.push_back(edge(id++, rn, dn, room_p[rn], door_p[i], i));
 			features.push_back(edge(id++, dn, rn, door_p[i], room_p[rn], i));
 		}
