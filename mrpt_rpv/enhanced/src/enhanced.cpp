@@ -170,27 +170,16 @@ class TiledEvolution
 	}
 
 	/** Cells of `cells` (inside `r`) with a 4-neighbour inside r that is
-	 * not one of them. */
-	static size_t edgeCells(const CellRect& r, const std::vector<EvidenceCell>& cells)
+	 * not a wall cell (the evidence map's distance to E there is not 0). */
+	size_t edgeCells(const CellRect& r, const std::vector<EvidenceCell>& cells) const
 	{
-		const int W = r.width(), H = r.height();
-		if (W <= 0 || H <= 0) return 0;
-		std::vector<uint8_t> wall(size_t(W) * size_t(H), 0);
-		auto index = [&](const EvidenceCell& c) {
-			return std::make_pair(int(std::lround(c.u)) - r.x0, int(std::lround(c.v)) - r.y0);
+		auto open = [&](int x, int y) {
+			return x >= r.x0 && y >= r.y0 && x < r.x1 && y < r.y1 && m_map.distanceToEvidence(x, y) > 0.5f;
 		};
-		for (const EvidenceCell& c : cells)
-		{
-			const auto [x, y] = index(c);
-			if (x >= 0 && y >= 0 && x < W && y < H) wall[size_t(x) + size_t(y) * size_t(W)] = 1;
-		}
 		size_t n = 0;
 		for (const EvidenceCell& c : cells)
 		{
-			const auto [x, y] = index(c);
-			auto open = [&](int qx, int qy) {
-				return qx >= 0 && qy >= 0 && qx < W && qy < H && !wall[size_t(qx) + size_t(qy) * size_t(W)];
-			};
+			const int x = int(std::lround(c.u)), y = int(std::lround(c.v));
 			n += open(x + 1, y) || open(x - 1, y) || open(x, y + 1) || open(x, y - 1);
 		}
 		return n;
