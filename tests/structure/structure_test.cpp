@@ -18,6 +18,18 @@ using namespace rpv_structure_test;
 
 namespace
 {
+/** One 3 x 4 m room (walls on x 0.3..3.3, y 0.3..4.3), free inside, and
+ * `extra` walls in it. */
+Plan oneRoom(const std::vector<Plan::Wall>& extra)
+{
+	Plan p;
+	p.size_x = 3.6, p.size_y = 4.6;
+	p.walls = {{0.3, 0.3, 3.3, 0.3}, {3.3, 0.3, 3.3, 4.3}, {3.3, 4.3, 0.3, 4.3}, {0.3, 4.3, 0.3, 0.3}};
+	p.walls.insert(p.walls.end(), extra.begin(), extra.end());
+	p.free_boxes = {{0.3, 0.3, 3.3, 4.3}};
+	return p;
+}
+
 /** Two 4 x 4 m rooms side by side, a 0.9 m door between them, a closed
  * outline: walls 3 cells thick, free inside, unknown outside. */
 Plan twoRooms()
@@ -304,11 +316,7 @@ TEST(Structure, FurnitureOutlinesMakeNoDoors)
 	// its middle: the gaps from its ends to the side walls are door-wide (1.0
 	// and 1.6 m) and would cut the room in two, but a box is no jamb; with
 	// door_jamb_walls 0 it would.
-	Plan p;
-	p.size_x = 3.6, p.size_y = 4.6;
-	p.walls = {{0.3, 0.3, 3.3, 0.3}, {3.3, 0.3, 3.3, 4.3}, {3.3, 4.3, 0.3, 4.3}, {0.3, 4.3, 0.3, 0.3},
-		{1.3, 2.3, 1.7, 2.3}};
-	p.free_boxes = {{0.3, 0.3, 3.3, 4.3}};
+	const Plan p = oneRoom({{1.3, 2.3, 1.7, 2.3}});
 	const auto grid = drawPlan(p, 0.05);
 	const Structure s = buildStructure(grid, p.segments(), {});
 	EXPECT_TRUE(s.doors.empty()) << s.doors.size() << " doors";
@@ -331,11 +339,7 @@ TEST(Structure, ADoorMustSeparateTwoRegionsOfDoorRoomArea)
 	// (2 m^2 by default) the nook stays part of the room -- the common case
 	// in robot maps is furniture against a wall -- and with a smaller
 	// door_room_area it is a room of its own behind a door.
-	Plan p;
-	p.size_x = 3.6, p.size_y = 4.6;
-	p.walls = {{0.3, 0.3, 3.3, 0.3}, {3.3, 0.3, 3.3, 4.3}, {3.3, 4.3, 0.3, 4.3}, {0.3, 4.3, 0.3, 0.3},
-		{0.3, 1.5, 1.2, 1.5}, {1.9, 0.3, 1.9, 1.5}};
-	p.free_boxes = {{0.3, 0.3, 3.3, 4.3}};
+	const Plan p = oneRoom({{0.3, 1.5, 1.2, 1.5}, {1.9, 0.3, 1.9, 1.5}});
 	const auto grid = drawPlan(p, 0.05);
 	const Structure s = buildStructure(grid, p.segments(), {});
 	EXPECT_TRUE(s.doors.empty()) << s.doors.size() << " doors";
