@@ -378,3 +378,43 @@ TEST(Structure, AThickWallSeenAsTwoFacesHasOneDoor)
 	EXPECT_GT(s.doors[0].room_a, 0);
 	EXPECT_GT(s.doors[0].room_b, 0);
 }
+
+TEST(Structure, ADoorwayWhoseJambsTouchClutterIsFound)
+{
+	// twoRooms()'s door, with a 0.5 m piece of clutter touching each jamb
+	// (what robot maps show: a shelf or a door leaf against the jamb): the
+	// jambs are corners, not wall ends, so no pair of wall ends spans the
+	// gap; the wall line stopping and starting again is the door.
+	Plan p = twoRooms();
+	p.walls.push_back({4.3, 1.6, 3.8, 1.6});
+	p.walls.push_back({4.3, 2.5, 3.8, 2.5});
+	const auto grid = drawPlan(p, 0.05);
+	const Structure s = buildStructure(grid, p.segments(), {});
+	ASSERT_EQ(s.doors.size(), 1u);
+	EXPECT_NEAR(s.doors[0].width_m, 0.9, 0.15);
+	const TPoint2D a = s.graph.vertices[s.doors[0].a], b = s.graph.vertices[s.doors[0].b];
+	EXPECT_NEAR((a.x + b.x) / 2, 4.3, 0.1);
+	EXPECT_NEAR((a.y + b.y) / 2, 2.05, 0.1);
+	ASSERT_EQ(s.rooms.size(), 2u);
+	EXPECT_NE(s.doors[0].room_a, s.doors[0].room_b);
+}
+
+TEST(Structure, WallsInLineAcrossACorridorMakeNoDoor)
+{
+	// A corridor (y 2.3..3.8) between two rows of closed rooms whose
+	// partition walls (x = 4.3) line up across it: the gap between them is
+	// door-wide and in one line, but its jambs are the corridor's walls
+	// running across it (T junctions), not the ends of a wall: no door, the
+	// corridor stays one room.
+	Plan p;
+	p.size_x = 8.6, p.size_y = 6.1;
+	p.walls = {{0.3, 0.3, 8.3, 0.3}, {8.3, 0.3, 8.3, 5.8}, {8.3, 5.8, 0.3, 5.8}, {0.3, 5.8, 0.3, 0.3},
+		{0.3, 2.3, 8.3, 2.3}, {0.3, 3.8, 8.3, 3.8}, {4.3, 0.3, 4.3, 2.3}, {4.3, 3.8, 4.3, 5.8}};
+	p.free_boxes = {{0.3, 0.3, 8.3, 5.8}};
+	const auto grid = drawPlan(p, 0.05);
+	const Structure s = buildStructure(grid, p.segments(), {});
+	EXPECT_TRUE(s.doors.empty()) << s.doors.size() << " doors";
+	ASSERT_EQ(s.rooms.size(), 5u);
+	const double corridor = 8.0 * 1.5;
+	EXPECT_EQ(std::count_if(s.rooms.begin(), s.rooms.end(), [&](const Room& r) { return std::abs(r.area_m2 - corridor) < 1.0; }), 1);
+}

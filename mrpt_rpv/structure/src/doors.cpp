@@ -52,9 +52,9 @@ std::vector<double> componentLength(const CellGraph& g)
 
 struct Candidate
 {
-	size_t a = 0, b = kNew;	 //!< vertices; b == kNew: the point pb on an edge
+	size_t a = 0, b = kNew;	 //!< vertices; kNew: the point pa / pb on an edge
 	CellPoint pa, pb;
-	double score = 0;  //!< width, more for a gap that runs along one wall only
+	double score = 0;  //!< width, more from a wall end to the side of a wall
 };
 
 /** The wall graph's edges with a "which edges pass near" index. */
@@ -62,6 +62,9 @@ class Edges
 {
    public:
 	explicit Edges(const CellGraph& g) : m_g(g), m_segs(segsOf(g)), m_index(m_segs, 16) {}
+
+	const std::vector<CellSeg>& segs() const { return m_segs; }
+	const SegIndex& index() const { return m_index; }
 
 	/** The segment p-q properly crosses an edge not incident to a or b. */
 	bool crossed(const CellPoint& p, const CellPoint& q, size_t a, size_t b) const
@@ -137,7 +140,7 @@ class Finder
 		: m_map(m), m_g(g), m_edges(g), m_ends(danglingEnds(g)), m_comp(componentLength(g)),
 		  m_min_comp(o.door_jamb_walls / m.frame().resolution),
 		  m_min(o.door_min_width / m.frame().resolution), m_max(o.door_max_width / m.frame().resolution),
-		  m_cos_align(std::cos(o.door_align_deg * M_PI / 180))
+		  m_cos_align(std::cos(o.door_align_deg * M_PI / 180)), m_snap(o.snap_cells)
 	{
 	}
 
@@ -151,6 +154,7 @@ class Finder
 				if (m_comp[m_ends[j].v] >= m_min_comp) endToEnd(m_ends[i], m_ends[j], out);
 			endToWall(m_ends[i], out);
 		}
+		lineGaps(out);
 		return out;
 	}
 
@@ -161,7 +165,8 @@ class Finder
 	std::vector<End> m_ends;
 	std::vector<double> m_comp;
 	double m_min_comp;
-	double m_min, m_max, m_cos_align;
+	double m_min, m_max, m_cos_align, m_snap;
+	static constexpr double kLineBack = 1.0, kLineAhead = 0.5;	//!< m
 
 	bool valid(const CellPoint& p, const CellPoint& q, size_t a, size_t b) const
 	{
@@ -175,8 +180,93 @@ class Finder
 		const double w = dist(pu, pv);
 		if (w < m_min || w > m_max) return;
 		const int aligned = int(dot(u.dir, unit(pu, pv)) >= m_cos_align) + int(dot(v.dir, unit(pv, pu)) >= m_cos_align);
-		if (aligned == 0 || !valid(pu, pv, u.v, v.v)) return;
-		out.push_back({u.v, v.v, pu, pv, aligned == 2 ? w : 1.5 * w});
+		if (aligned < 2 || !valid(pu, pv, u.v, v.v)) return;
+		out.push_back({u.v, v.v, pu, pv, w});
+	}
+
+	/** Gaps in a wall line, read off the cells (a doorway's jambs are
+	 * often blobs of clutter and thick wall, so its vertices are
+	 * junctions of short edges, not wall ends): beyond an edge's end,
+	 * along its line, the wall (wallNear()) stops within snap_cells, the
+	 * line runs over door-wide cells that are no wall and mostly free, and
+	 * the wall starts again. The wall line runs on behind the gap
+	 * (kLineBack, 80 % of it) and beyond it (kLineAhead, 70 %): a gap in a
+	 * wall, not the space between clutter; and neither jamb is a wall
+	 * running across the line (tee()). The door's ends go onto the
+	 * nearest edges (within 2 cells). */
+	void lineGaps(std::vector<Candidate>& out) const
+	{
+		for (const auto& e : m_g.edges)
+			for (int side = 0; side < 2; side++)
+			{
+				const CellPoint p = m_g.vertices[side ? e.b : e.a], o = m_g.vertices[side ? e.a : e.b];
+				if (dist(p, o) >= 2) gapAhead(p, unit(o, p), out);
+			}
+	}
+
+	/** A wall cell within 1.5 cells of c across the line (n: the line's
+	 * normal): a wall line's cells drawn by a robot wander that much. */
+	bool wallNear(const CellPoint& c, const CellPoint& n) const
+	{
+		for (double k : {-1.5, -0.75, 0.0, 0.75, 1.5})
+			if (m_map.atPoint((c + n * k).u, (c + n * k).v) == CellMap::kWall) return true;
+		return false;
+	}
+
+	/** Fraction of the samples from t0 to t1 (step 0.5) along d with a wall
+	 * near the line. */
+	double wallFraction(const CellPoint& p, const CellPoint& d, const CellPoint& n, double t0, double t1) const
+	{
+		int k = 0, w = 0;
+		for (double t = std::min(t0, t1); t <= std::max(t0, t1); t += 0.5, k++) w += wallNear(p + d * t, n);
+		return k ? double(w) / k : 0;
+	}
+
+	void gapAhead(const CellPoint& p, const CellPoint& d, std::vector<Candidate>& out) const
+	{
+		const CellPoint n{-d.v, d.u};
+		const double res = m_map.frame().resolution, back = kLineBack / res, ahead = kLineAhead / res;
+		if (wallFraction(p, d, n, -back, 0) < 0.8) return;
+		double t = 0;
+		while (t <= m_snap && wallNear(p + d * t, n)) t += 0.5;
+		if (t > m_snap) return;
+		const double t0 = t - 0.5;	// the jamb: the last sample on the wall
+		int k = 0, free = 0;
+		for (; t - t0 <= m_max + 0.5 && !wallNear(p + d * t, n); t += 0.5, k++)
+			free += m_map.atPoint((p + d * t).u, (p + d * t).v) == CellMap::kFree;
+		const double width = t - t0;
+		if (width < m_min || width > m_max || free * 2 < k) return;
+		if (wallFraction(p, d, n, t, t + ahead) < 0.7) return;
+		if (tee(p + d * t0, n, ahead) || tee(p + d * t, n, ahead)) return;
+		const auto a = onEdge(p + d * t0), b = onEdge(p + d * t);
+		if (!a || !b || dist(*a, *b) < m_min || dist(*a, *b) > m_max) return;
+		const CellPoint u = unit(*a, *b);
+		if (m_edges.crossed(*a + u, *b - u, kNew, kNew) || !overGap(m_map, *a, *b)) return;
+		out.push_back({kNew, kNew, *a, *b, dist(*a, *b)});
+	}
+
+	/** A wall runs across the line at c on both sides (its jamb is a T
+	 * junction: walls that line up across a corridor, not a doorway). */
+	bool tee(const CellPoint& c, const CellPoint& n, double reach) const
+	{
+		const CellPoint d{n.v, -n.u};
+		return wallFraction(c, n, d, 2, reach) >= 0.7 && wallFraction(c, n, d, -reach, -2) >= 0.7;
+	}
+
+	/** The nearest point within 2 cells of c on an edge. */
+	std::optional<CellPoint> onEdge(const CellPoint& c) const
+	{
+		std::optional<CellPoint> best;
+		double best_d = 2.0;
+		for (size_t e : m_edges.index().near(c, 2.0))
+		{
+			const CellSeg& s = m_edges.segs()[e];
+			const CellPoint ab = s.b - s.a;
+			const double l2 = dot(ab, ab);
+			const CellPoint q = s.a + ab * (l2 > 0 ? std::clamp(dot(c - s.a, ab) / l2, 0.0, 1.0) : 0.0);
+			if (dist(q, c) <= best_d) best_d = dist(q, c), best = q;
+		}
+		return best;
 	}
 
 	void endToWall(const End& u, std::vector<Candidate>& out) const
@@ -256,7 +346,11 @@ std::vector<CellDoor> doorCandidates(const CellMap& map, CellGraph& g, const Str
 	// snaps across).
 	const std::vector<Candidate> chosen = choose(Finder(map, g, o).all(), o.snap_cells + 1);
 	std::vector<CellDoor> doors;
-	for (const Candidate& c : chosen) doors.push_back({c.a, c.b == kNew ? vertexOnEdge(g, c.pb) : c.b});
+	for (const Candidate& c : chosen)
+	{
+		const size_t a = c.a == kNew ? vertexOnEdge(g, c.pa) : c.a;
+		doors.push_back({a, c.b == kNew ? vertexOnEdge(g, c.pb) : c.b});
+	}
 	return doors;
 }
 

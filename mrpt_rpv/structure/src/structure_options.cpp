@@ -23,7 +23,7 @@ std::vector<IniKey<O>> defs()
 		iniKey("junction_evidence", &O::junction_evidence, "fraction of an added junction piece on wall cells"),
 		iniKey("door_min_width", &O::door_min_width, "narrowest door or opening, m"),
 		iniKey("door_max_width", &O::door_max_width, "widest door or opening, m"),
-		iniKey("door_align_deg", &O::door_align_deg, "a door runs along the wall it ends within this, deg"),
+		iniKey("door_align_deg", &O::door_align_deg, "a door between two wall ends runs along both walls within this, deg"),
 		iniKey("door_jamb_walls", &O::door_jamb_walls, "a jamb's connected walls are this long in all, m"),
 		iniKey("min_room_area", &O::min_room_area, "smaller free regions join a neighbouring room, m^2"),
 		iniKey("door_room_area", &O::door_room_area, "a door separates two free regions this large, m^2"),

@@ -40,7 +40,7 @@ struct StructureOptions : public mrpt::config::CLoadableOptions
 	 * and wide openings). */
 	double door_min_width = 0.6;
 	double door_max_width = 2.0;
-	/** The gap must run along the wall it ends (degrees). */
+	/** A gap between two wall ends must run along both walls (degrees). */
 	double door_align_deg = 30.0;
 	/** A door's jambs end walls whose connected walls are at least this long
 	 * in all (metres): the small outlines of furniture and clutter, apart
