@@ -231,11 +231,11 @@ class Finder
 		while (t <= m_snap && wallNear(p + d * t, n)) t += 0.5;
 		if (t > m_snap) return;
 		const double t0 = t - 0.5;	// the jamb: the last sample on the wall
-		int k = 0, free = 0;
+		int k = 0, free_samples = 0;
 		for (; t - t0 <= m_max + 0.5 && !wallNear(p + d * t, n); t += 0.5, k++)
-			free += m_map.atPoint((p + d * t).u, (p + d * t).v) == CellMap::kFree;
+			free_samples += m_map.atPoint((p + d * t).u, (p + d * t).v) == CellMap::kFree;
 		const double width = t - t0;
-		if (width < m_min || width > m_max || free * 2 < k) return;
+		if (width < m_min || width > m_max || free_samples * 2 < k) return;
 		if (wallFraction(p, d, n, t, t + ahead) < 0.7) return;
 		if (tee(p + d * t0, n, ahead) || tee(p + d * t, n, ahead)) return;
 		const auto a = onEdge(p + d * t0), b = onEdge(p + d * t);
