@@ -30,13 +30,18 @@ inline std::optional<CellPoint> intersectLines(const CellPoint& p, const CellPoi
 	if (std::abs(den) < 1e-12) return std::nullopt;
 	return p + d * (cross(q - p, e) / den);
 }
-/** Distance from p to the segment a-b. */
-inline double distToSegment(const CellPoint& p, const CellPoint& a, const CellPoint& b)
+/** The point of the segment a-b nearest to p. */
+inline CellPoint closestOnSegment(const CellPoint& p, const CellPoint& a, const CellPoint& b)
 {
 	const CellPoint d = b - a;
 	const double l2 = dot(d, d);
 	const double t = l2 > 0 ? std::clamp(dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
-	return dist(p, a + d * t);
+	return a + d * t;
+}
+/** Distance from p to the segment a-b. */
+inline double distToSegment(const CellPoint& p, const CellPoint& a, const CellPoint& b)
+{
+	return dist(p, closestOnSegment(p, a, b));
 }
 
 }  // namespace mrpt_rpv::structure

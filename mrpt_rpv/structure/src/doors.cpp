@@ -260,10 +260,7 @@ class Finder
 		double best_d = 2.0;
 		for (size_t e : m_edges.index().near(c, 2.0))
 		{
-			const CellSeg& s = m_edges.segs()[e];
-			const CellPoint ab = s.b - s.a;
-			const double l2 = dot(ab, ab);
-			const CellPoint q = s.a + ab * (l2 > 0 ? std::clamp(dot(c - s.a, ab) / l2, 0.0, 1.0) : 0.0);
+			const CellPoint q = closestOnSegment(c, m_edges.segs()[e].a, m_edges.segs()[e].b);
 			if (dist(q, c) <= best_d) best_d = dist(q, c), best = q;
 		}
 		return best;
