@@ -216,9 +216,9 @@ class Partition
    public:
 	Partition(const CellMap& m, const CellGraph& g, const StructureOptions& o)
 		: m_map(m), m_g(g), m_o(o),
-		  m_min_cells(size_t(std::ceil(o.min_room_area / (m.frame().resolution * m.frame().resolution)))),
-		  m_door_cells(size_t(std::ceil(o.door_room_area / (m.frame().resolution * m.frame().resolution)))),
-		  m_open_cells(o.open_area / (m.frame().resolution * m.frame().resolution))
+		  m_min_cells(size_t(std::ceil(cellsOf(o.min_room_area)))),
+		  m_door_cells(size_t(std::ceil(cellsOf(o.door_room_area)))),
+		  m_open_cells(cellsOf(o.open_area))
 	{
 	}
 
@@ -262,6 +262,10 @@ class Partition
 	const CellGraph& m_g;
 	const StructureOptions& m_o;
 	size_t m_min_cells, m_door_cells;
+
+	/** An area (m^2) in cells of the map. */
+	double cellsOf(double m2) const { return m2 / (m_map.frame().resolution * m_map.frame().resolution); }
+
 	double m_open_cells;
 	cv::Mat m_lines, m_barrier, m_labels;
 	int m_n = 0;
