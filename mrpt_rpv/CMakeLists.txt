@@ -41,6 +41,7 @@ add_subdirectory(paper)     # the paper's evolution: operators, selection, popul
 add_subdirectory(enhanced)  # beyond the paper: coverage fitness, data-driven operators, tiles, stitching
 add_subdirectory(align)     # scan matching and map merging against segments
 add_subdirectory(structure) # walls on shared vertices, doors, rooms, free space
+add_subdirectory(maps)      # the vector map as an MRPT CMetricMap (CSegmentMap)
 add_subdirectory(api)       # the one call: vectorize(), Options, Result, evaluateQuality()
 # The I/O library: map loaders, vector-map readers and writers, atomic files.
 add_subdirectory(io)

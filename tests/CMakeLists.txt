@@ -33,7 +33,7 @@ foreach(mode build-tree install)
 endforeach()
 
 # Tests and tools of the other parts, each in its own folder.
-foreach(sub io apps bench speed matching structure fuzz faults)
+foreach(sub io apps bench speed matching structure maps fuzz faults)
   if(sub STREQUAL "bench" AND NOT RPV_BUILD_GT_TESTS AND NOT RPV_BUILD_BENCH)
     continue()
   endif()

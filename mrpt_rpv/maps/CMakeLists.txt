@@ -1,0 +1,7 @@
+# maps: the vector map as an MRPT metric map (CSegmentMap: CICP matching,
+# the particle filters' likelihood field, CMultiMetricMap, serialization,
+# registration with MRPT's class and map registries).
+rpv_add_subsystem(mrpt_rpv SOURCES
+  src/segment_map.cpp
+  src/segment_map_options.cpp
+)
