@@ -53,6 +53,8 @@ OUTPUTS (by the extension of each -o, repeatable)
                     doors, obstacles as polygons (nav2_kinds in [EXPORT])
    .route.geojson   Nav2 Route Server graph: rooms and doors as nodes,
                     edges through the doors (needs the structure stage)
+   .segmentmap.gz   mrpt_rpv::CSegmentMap, an MRPT CMetricMap (CICP, particle
+                    filters, CMultiMetricMap): segments, wall graph, doors
    With --no-structure every format holds the segments only (LINEs,
    LineStrings, one box per segment). The CSV is always the vectorizer's
    segments.

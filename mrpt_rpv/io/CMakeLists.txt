@@ -33,6 +33,7 @@ rpv_add_subsystem(mrpt_rpv_io SOURCES
   src/rmf_building.cpp
   src/scene.cpp
   src/sdf_world.cpp
+  src/segment_map_file.cpp
   src/segments_io.cpp
   src/structure_out.cpp
   src/yaml_scan.cpp

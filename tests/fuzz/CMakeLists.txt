@@ -10,7 +10,7 @@
 #   (share/scripts/fuzz.sh does that and runs each target). The whole
 #   project is then built with -fsanitize=fuzzer-no-link,address,undefined,
 #   the targets linked with -fsanitize=fuzzer.
-set(RPV_FUZZ_TARGETS ros_yaml gridmap simplemap rawlog image ini_options csv geojson)
+set(RPV_FUZZ_TARGETS ros_yaml gridmap simplemap rawlog image ini_options csv geojson segmentmap)
 
 if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
   cmake_minimum_required(VERSION 3.16)

@@ -4,6 +4,7 @@
 #include <mrpt_rpv/io/errors.h>
 #include <mrpt_rpv/io/map_loader.h>
 #include <mrpt_rpv/io/options_io.h>
+#include <mrpt_rpv/io/segment_map_file.h>
 #include <mrpt_rpv/io/segments_io.h>
 #include <mrpt_rpv/options.h>
 #include <stdlib.h>
@@ -224,10 +225,33 @@ void geojson(const uint8_t* data, size_t size)
 	expectOnlyInputErrors("geojson", [&] { checkSegments("geojson", mrpt_rpv::io::readSegmentsGeoJson(path, 100000), false); });
 }
 
+void segmentmap(const uint8_t* data, size_t size)
+{
+	const std::string path = put("map.segmentmap.gz", data, size);
+	expectOnlyInputErrors("segmentmap", [&] {
+		const mrpt_rpv::CSegmentMap m = mrpt_rpv::io::readSegmentMapFile(path, uint64_t(64) << 20);
+		// What was read is valid: it writes and reads back the same.
+		const std::string again = put("again.segmentmap", nullptr, 0);
+		mrpt_rpv::CSegmentMap back;
+		try
+		{
+			mrpt_rpv::io::writeSegmentMapFile(again, m);
+			back = mrpt_rpv::io::readSegmentMapFile(again);
+		}
+		catch (const std::exception& e)
+		{
+			bug("segmentmap", std::string("round trip: the written map does not read back: ") + e.what());
+		}
+		if (back.segments() != m.segments() || !(back.graph() == m.graph()))
+			bug("segmentmap", "round trip changed the map");
+	});
+}
+
 const std::vector<Target>& targets()
 {
 	static const std::vector<Target> t = {{"ros_yaml", rosYaml}, {"gridmap", gridmap}, {"simplemap", simplemap},
-		{"rawlog", rawlog}, {"image", image}, {"ini_options", iniOptions}, {"csv", csv}, {"geojson", geojson}};
+		{"rawlog", rawlog}, {"image", image}, {"ini_options", iniOptions}, {"csv", csv}, {"geojson", geojson},
+		{"segmentmap", segmentmap}};
 	return t;
 }
 

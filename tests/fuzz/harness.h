@@ -48,6 +48,9 @@ void csv(const uint8_t* data, size_t size);
 /** Our GeoJSON vector maps: readSegmentsGeoJson(), then the same round
  * trip. */
 void geojson(const uint8_t* data, size_t size);
+/** A .segmentmap[.gz] through mrpt_rpv::io::readSegmentMapFile(); what it
+ * reads must write and read back the same. */
+void segmentmap(const uint8_t* data, size_t size);
 
 struct Target
 {

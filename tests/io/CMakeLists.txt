@@ -10,6 +10,7 @@ set(RPV_IO_TESTS
   map_loader_test
   outputs_test
   ros_yaml_test
+  segment_map_file_test
   segments_io_test
 )
 foreach(t ${RPV_IO_TESTS})

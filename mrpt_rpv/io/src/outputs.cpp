@@ -44,7 +44,7 @@ const std::vector<OutputFormat>& allOutputFormats()
 {
 	static const std::vector<OutputFormat> all = {OutputFormat::Csv, OutputFormat::GeoJson, OutputFormat::Svg,
 		OutputFormat::Png, OutputFormat::Dxf, OutputFormat::Scene, OutputFormat::Report, OutputFormat::SdfWorld,
-		OutputFormat::RmfBuilding, OutputFormat::Nav2Zones, OutputFormat::RouteGraph};
+		OutputFormat::RmfBuilding, OutputFormat::Nav2Zones, OutputFormat::RouteGraph, OutputFormat::SegmentMap};
 	return all;
 }
 
@@ -65,6 +65,7 @@ std::string extensionOf(OutputFormat f)
 		case OutputFormat::RmfBuilding: return ".building.yaml";
 		case OutputFormat::Nav2Zones: return ".nav2.yaml";
 		case OutputFormat::RouteGraph: return ".route.geojson";
+		case OutputFormat::SegmentMap: return ".segmentmap.gz";
 	}
 	return "?";
 }
@@ -95,6 +96,7 @@ void writeOutput(const std::string& path, const ExportData& data)
 		case OutputFormat::RmfBuilding: return writeRmfBuilding(path, data);
 		case OutputFormat::Nav2Zones: return writeNav2Zones(path, data);
 		case OutputFormat::RouteGraph: return writeRouteGraph(path, data);
+		case OutputFormat::SegmentMap: return writeSegmentMap(path, data);
 	}
 }
 

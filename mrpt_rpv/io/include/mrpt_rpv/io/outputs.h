@@ -6,6 +6,7 @@
 #include <mrpt_rpv/io/export_options.h>
 #include <mrpt_rpv/io/frame.h>
 #include <mrpt_rpv/io/map_loader.h>
+#include <mrpt_rpv/maps/CSegmentMap.h>
 #include <mrpt_rpv/metrics.h>
 #include <mrpt_rpv/options.h>
 #include <mrpt_rpv/result.h>
@@ -30,9 +31,10 @@ enum class OutputFormat
 	RmfBuilding,  //!< .building.yaml: an OpenRMF traffic-editor building
 	Nav2Zones,	//!< .nav2.yaml: Nav2 Vector Object Server parameters
 	RouteGraph,	 //!< .route.geojson: a Nav2 Route Server graph (needs the structure)
+	SegmentMap,	 //!< .segmentmap.gz: a serialized mrpt_rpv::CSegmentMap (MRPT CMetricMap)
 };
 /** The extension, with its dot: ".csv", ..., ".3Dscene", ".json", ".sdf",
- * ".building.yaml", ".nav2.yaml", ".route.geojson". */
+ * ".building.yaml", ".nav2.yaml", ".route.geojson", ".segmentmap.gz". */
 std::string extensionOf(OutputFormat f);
 /** The format of an output path, by extension (case-insensitive; ".world"
  * is SdfWorld too, the longest extension wins: a.route.geojson is a route
@@ -121,7 +123,11 @@ std::vector<WallRun> straightWallRuns(const WallGraph& g, double tolerance);
  *   ros__parameters: shapes ...): rooms, walls, doors, obstacles as chosen.
  * - Nav2 Route Server GeoJSON: a Point node per room (its label point, inside
  *   the room) and per door (its middle), two LineString edges (one each way)
- *   per room-door pair; ids unique over nodes and edges. */
+ *   per room-door pair; ids unique over nodes and edges.
+ * - Segment map (.segmentmap.gz): an mrpt_rpv::CSegmentMap of the segments
+ *   and, with the structure, its wall graph and doors (segmentMapOf()), as
+ *   writeSegmentMapFile() writes it; read it with readSegmentMapFile() or
+ *   MRPT's CFileGZInputStream + archiveFrom(f) >> map. */
 void writeOutput(const std::string& path, const ExportData& data);
 
 /** Writes the fitness plot (best and mean fitness over generations) of
@@ -142,5 +148,10 @@ void writeSdfWorld(const std::string& path, const ExportData& data);
 void writeRmfBuilding(const std::string& path, const ExportData& data);
 void writeNav2Zones(const std::string& path, const ExportData& data);
 void writeRouteGraph(const std::string& path, const ExportData& data);
+void writeSegmentMap(const std::string& path, const ExportData& data);
+
+/** The CSegmentMap of `data`: its segments and (with data.structure) the
+ * wall graph's vertices, walls and doors, all through data.frame. */
+CSegmentMap segmentMapOf(const ExportData& data);
 
 }  // namespace mrpt_rpv::io
