@@ -11,6 +11,12 @@ option(RPV_BUILD_BENCH "Build the benchmarks (Google Benchmark, quality bench)" 
 option(RPV_BUILD_HOSTILE_TESTS "Build tests/hostile (the apps under an address-space cap)" ON)
 option(RPV_BUILD_GT_TESTS "Build tests/bench's synthetic maps and structure ground truth, and their tests" ON)
 option(RPV_WERROR "Treat compiler warnings as errors" OFF)
+# Shared libraries with their SOVERSION, as MRPT's own: MRPT programs that
+# load plugins (mrpt::system::loadPluginModule("libmrpt_rpv.so"), e.g.
+# RawLogViewer, SceneViewer3D) then get mrpt_rpv::CSegmentMap registered.
+# OFF builds static libraries (call mrpt_rpv::registerSegmentMapClasses()
+# before reading a segment map by class name).
+option(BUILD_SHARED_LIBS "Build mrpt_rpv and mrpt_rpv_io as shared libraries" ON)
 # Sanitizer build (share/scripts/sanitize.sh): e.g. address,undefined or thread.
 set(RPV_SANITIZE "" CACHE STRING "Sanitizers for every target: -fsanitize=<this> (empty: none)")
 
@@ -21,6 +27,11 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Installed apps find the installed libraries next to them (bin/../lib).
+include(GNUInstallDirs)
+if(NOT DEFINED CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 
 option(RPV_PCH "Precompile the system headers most sources include (MRPT's map headers, nlohmann-json, GoogleTest): a faster build of the same code" ON)
 
