@@ -4,4 +4,5 @@
 rpv_add_subsystem(mrpt_rpv SOURCES
   src/segment_map.cpp
   src/segment_map_options.cpp
+  src/localization.cpp
 )

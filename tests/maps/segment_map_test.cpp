@@ -2,6 +2,7 @@
 // against brute force and against the grid it stands for.
 #include <mrpt_rpv/align/matching.h>
 #include <mrpt_rpv/maps/CSegmentMap.h>
+#include <mrpt_rpv/maps/localization.h>
 
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
@@ -47,7 +48,8 @@ std::vector<TSegment2D> flat()
 	return s;
 }
 
-/** The grid the segments stand for: free inside, walls drawn every res/4. */
+/** The grid the segments stand for: free inside, walls drawn every res/4
+ * (the cells of a wall at x = k res are [k res, (k+1) res): see centred()). */
 mrpt::maps::COccupancyGridMap2D gridOf(const std::vector<TSegment2D>& segs, double res = 0.05)
 {
 	mrpt::maps::COccupancyGridMap2D g(-1, 13, -1, 9, static_cast<float>(res));
@@ -64,6 +66,18 @@ mrpt::maps::COccupancyGridMap2D gridOf(const std::vector<TSegment2D>& segs, doub
 		}
 	}
 	return g;
+}
+
+/** The segments as the vectorizer finds them in gridOf(segs): through the
+ * centres of the wall cells, half a cell up and right of the drawn lines. */
+std::vector<TSegment2D> centred(std::vector<TSegment2D> segs, double res = 0.05)
+{
+	for (auto& s : segs)
+	{
+		s.point1 += TPoint2D(res / 2, res / 2);
+		s.point2 += TPoint2D(res / 2, res / 2);
+	}
+	return segs;
 }
 
 /** A 360-degree scan of `grid` from `pose`, noise-free. */
@@ -342,7 +356,7 @@ TEST(SegmentMap, MatchingAgreesWithBruteForce)
 TEST(SegmentMap, CicpAlignsAScanToTheVectorMapAsToTheGrid)
 {
 	const auto segs = flat();
-	const CSegmentMap m(segs);
+	const CSegmentMap m(centred(segs));
 	const auto grid = gridOf(segs);
 	const mrpt::poses::CPose2D truth(3.2, 5.9, 0.4);
 	const auto scan = simulateScan(grid, truth);
@@ -380,7 +394,7 @@ TEST(SegmentMap, CicpAlignsAScanToTheVectorMapAsToTheGrid)
 TEST(SegmentMap, TheLikelihoodPeaksAtTheTruePoseAsTheGridsDoes)
 {
 	const auto segs = flat();
-	const CSegmentMap m(segs);
+	const CSegmentMap m(centred(segs));
 	auto grid = gridOf(segs);
 	grid.likelihoodOptions.likelihoodMethod = mrpt::maps::COccupancyGridMap2D::lmLikelihoodField_Thrun;
 	const mrpt::poses::CPose2D truth(8.5, 2.2, -0.7);
@@ -526,4 +540,123 @@ TEST(SegmentMap, RejectsNonFiniteSegmentsAndBadGraphs)
 	g.vertices = {{0, 0}};
 	g.walls = {{0, 1}};
 	EXPECT_THROW(m.setGraph(g), std::invalid_argument);
+}
+
+namespace
+{
+/** A drive through the flat: true poses, noisy odometry increments, scans
+ * simulated in the grid. */
+struct Drive
+{
+	std::vector<mrpt::poses::CPose2D> truth;
+	std::vector<mrpt::math::TPose2D> odometry;	// since the previous step
+	std::vector<mrpt::obs::CObservation2DRangeScan::Ptr> scans;
+};
+
+Drive drive(const mrpt::maps::COccupancyGridMap2D& grid, int steps)
+{
+	auto& rng = mrpt::random::getRandomGenerator();
+	rng.randomize(3);
+	Drive d;
+	mrpt::poses::CPose2D p(2.0, 6.0, -0.3);
+	for (int k = 0; k < steps; k++)
+	{
+		// Along the left rooms, then through the gap at x = 5, into the right part.
+		const mrpt::poses::CPose2D inc = k < 12 ? mrpt::poses::CPose2D(0.15, 0, -0.1) : mrpt::poses::CPose2D(0.2, 0, 0.04);
+		const mrpt::poses::CPose2D next = p + inc;
+		d.truth.push_back(next);
+		d.odometry.push_back({inc.x() + rng.drawGaussian1D(0, 0.01), inc.y() + rng.drawGaussian1D(0, 0.01),
+			inc.phi() + rng.drawGaussian1D(0, 0.005)});
+		auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>(simulateScan(grid, next));
+		d.scans.push_back(scan);
+		p = next;
+	}
+	return d;
+}
+}  // namespace
+
+TEST(Localization, TracksTheRobotOnTheVectorMapAsWellAsOnTheGrid)
+{
+	const auto segs = flat();
+	const auto grid = gridOf(segs);
+	const Drive d = drive(grid, 30);
+	// Mean position error after the first 10 steps, over three seeds, of the
+	// same filter on the vector map (0) and on the grid it stands for (1).
+	std::array<double, 2> mean_error{};
+	for (uint64_t seed = 1; seed <= 3; seed++)
+		for (int which = 0; which < 2; which++)
+		{
+			mrpt_rpv::LocalizationOptions o;
+			o.particles = 400;
+			o.init_spread_xy = 0.4;
+			o.seed = seed;
+			mrpt::maps::CMetricMap::ConstPtr map;
+			if (which == 0)
+				map = std::make_shared<CSegmentMap>(centred(segs));
+			else
+			{
+				auto g = std::make_shared<mrpt::maps::COccupancyGridMap2D>(grid);
+				g->likelihoodOptions.likelihoodMethod = mrpt::maps::COccupancyGridMap2D::lmLikelihoodField_Thrun;
+				map = g;
+			}
+			mrpt_rpv::ParticleLocalizer loc(map, o);
+			// Started 0.32 m and 6 degrees off.
+			loc.initAround((mrpt::poses::CPose2D(2.0, 6.0, -0.3) + mrpt::poses::CPose2D(0.25, -0.2, 0.1)).asTPose());
+			double worst = 0;
+			for (size_t k = 0; k < d.scans.size(); k++)
+			{
+				const auto e = loc.step(d.odometry[k], d.scans[k]);
+				EXPECT_GT(e.ess, 0);
+				EXPECT_EQ(e.particles, o.particles);
+				if (k < 10) continue;
+				const double err = std::hypot(e.mean.x - d.truth[k].x(), e.mean.y - d.truth[k].y());
+				mean_error[which] += err / (3 * 20);
+				worst = std::max(worst, err);
+			}
+			EXPECT_LT(worst, 0.1) << (which == 0 ? "vector map" : "grid") << ", seed " << seed;
+		}
+	// The target: within 10 % of the grid filter's error (+ 5 mm).
+	EXPECT_LT(mean_error[0], mean_error[1] * 1.1 + 0.005) << mean_error[0] << " vs " << mean_error[1];
+}
+
+TEST(Localization, TheSameSeedGivesTheSamePath)
+{
+	const auto segs = flat();
+	const auto grid = gridOf(segs);
+	const Drive d = drive(grid, 8);
+	mrpt_rpv::LocalizationOptions o;
+	o.particles = 200;
+	std::vector<mrpt::math::TPose2D> a, b;
+	for (auto* out : {&a, &b})
+	{
+		mrpt_rpv::ParticleLocalizer loc(std::make_shared<CSegmentMap>(segs), o);
+		loc.initAround({2.0, 6.0, -0.3});
+		for (size_t k = 0; k < d.scans.size(); k++) out->push_back(loc.step(d.odometry[k], d.scans[k]).mean);
+	}
+	ASSERT_EQ(a.size(), b.size());
+	for (size_t k = 0; k < a.size(); k++)
+	{
+		EXPECT_EQ(a[k].x, b[k].x);
+		EXPECT_EQ(a[k].phi, b[k].phi);
+	}
+}
+
+TEST(Localization, OptionsAreStrict)
+{
+	mrpt_rpv::LocalizationOptions o;
+	o.resampling = "bogus";
+	EXPECT_THROW(o.validate(), std::invalid_argument);
+	mrpt::config::CConfigFileMemory ini;
+	ini.write("LOCALIZE", "particles", 0);
+	mrpt_rpv::LocalizationOptions p;
+	try
+	{
+		p.loadFromConfigFile(ini, "LOCALIZE");
+		FAIL() << "no throw";
+	}
+	catch (const std::invalid_argument& e)
+	{
+		EXPECT_NE(std::string(e.what()).find("particles"), std::string::npos);
+	}
+	EXPECT_THROW(mrpt_rpv::ParticleLocalizer(nullptr, {}), std::invalid_argument);
 }
