@@ -3,5 +3,6 @@
 add_subdirectory(common)
 add_subdirectory(rpv-convert)
 add_subdirectory(rpv-match)
+add_subdirectory(rpv-localize)
 add_subdirectory(rpv-merge)
 add_subdirectory(rpv-slam-post)

@@ -2,7 +2,7 @@
 # simplemaps, gridmaps, YAML, images, INI, CSV/GeoJSON, odd paths, signals),
 # black-box: each app runs as a child process with a memory cap and a
 # timeout, on inputs the tests generate. See README.md.
-if(NOT (TARGET rpv-convert AND TARGET rpv-slam-post AND TARGET rpv-match AND TARGET rpv-merge))
+if(NOT (TARGET rpv-convert AND TARGET rpv-slam-post AND TARGET rpv-match AND TARGET rpv-merge AND TARGET rpv-localize))
   return()
 endif()
 find_package(nlohmann_json 3 REQUIRED)
@@ -20,12 +20,13 @@ target_compile_definitions(rpv_hostile_support PRIVATE
   RPV_CONVERT_EXE="$<TARGET_FILE:rpv-convert>"
   RPV_SLAM_POST_EXE="$<TARGET_FILE:rpv-slam-post>"
   RPV_MATCH_EXE="$<TARGET_FILE:rpv-match>"
-  RPV_MERGE_EXE="$<TARGET_FILE:rpv-merge>")
+  RPV_MERGE_EXE="$<TARGET_FILE:rpv-merge>"
+  RPV_LOCALIZE_EXE="$<TARGET_FILE:rpv-localize>")
 rpv_set_warnings(rpv_hostile_support)
 
 add_executable(hostile_test hostile_test.cpp hostile_class_test.cpp)
 target_link_libraries(hostile_test PRIVATE rpv_hostile_support GTest::gtest_main)
-add_dependencies(hostile_test rpv-convert rpv-slam-post rpv-match rpv-merge)
+add_dependencies(hostile_test rpv-convert rpv-slam-post rpv-match rpv-merge rpv-localize)
 rpv_set_warnings(hostile_test)
 gtest_discover_tests(hostile_test DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS hostile TIMEOUT 120)

@@ -301,10 +301,14 @@ TEST_F(HostileClass, C08_SignalsAndTimeBoundEveryApp)
 	const std::string fast = file("fast.ini", "[RPV]\nmax_seconds = 1\n");
 	const std::string rl = officeRawlog("long.rawlog", 1500);
 	const double rm = ready(App::Merge), ra = ready(App::Match), rs = ready(App::SlamPost), rc = ready(App::Convert);
+	const double rl_ready = ready(App::Localize);
 	const std::vector<Launch> sig = {
 		signalled(with(App::Merge, {black, map, "--resolution", "0.05", "-o", o + "/m.csv", "-q"}, 5 + rm, 4 * kGiB), SIGTERM, 1.5 + rm),
 		signalled(with(App::Match, {black, sm, "--resolution", "0.05", "-o", o + "/p.csv", "-q"}, 5 + ra, 4 * kGiB), SIGINT, 1.5 + ra),
-		signalled(with(App::SlamPost, {rl, "-o", o + "/slam", "-q"}, 5 + rs, 4 * kGiB), SIGTERM, 1.5 + rs)};
+		signalled(with(App::SlamPost, {rl, "-o", o + "/slam", "-q"}, 5 + rs, 4 * kGiB), SIGTERM, 1.5 + rs),
+		// rpv-localize: a long rawlog with many particles; the path so far is written.
+		signalled(with(App::Localize, {map, rl, "--global", "--particles", "50000", "-o", o + "/l.csv", "-q"}, 5 + rl_ready, 4 * kGiB),
+			SIGINT, 1.5 + rl_ready)};
 	for (const auto& r : sig)
 	{
 		const Outcome out = run(r);
@@ -312,6 +316,7 @@ TEST_F(HostileClass, C08_SignalsAndTimeBoundEveryApp)
 		EXPECT_TRUE(exitedWith(out, {128 + r.signal}));
 		EXPECT_LE(out.after_signal_s, 2.0) << out.summary();
 	}
+	EXPECT_TRUE(fs::exists(o + "/l.csv")) << "rpv-localize writes the path so far after SIGINT";
 	const std::vector<Launch> timed = {
 		with(App::Merge, {black, map, "--resolution", "0.05", "--config", fast, "-o", o + "/t.csv", "-q"}, 10 + rm, 4 * kGiB),
 		with(App::Convert, {noise, "--resolution", "0.05", "--max-seconds", "1", "-o", o + "/n.csv", "-q"}, 10 + rc, 4 * kGiB)};

@@ -121,7 +121,7 @@ class Hostile : public ::testing::Test
 	}
 
    private:
-	double m_ready[4] = {-1, -1, -1, -1};
+	double m_ready[5] = {-1, -1, -1, -1, -1};
 };
 
 /** Seconds a dense map's fixed work (loading, evidence, greedy covers, the

@@ -163,6 +163,7 @@ const char* toolName(App app)
 		case App::SlamPost: return "rpv-slam-post";
 		case App::Match: return "rpv-match";
 		case App::Merge: return "rpv-merge";
+		case App::Localize: return "rpv-localize";
 	}
 	return "?";
 }
@@ -176,6 +177,7 @@ std::string exePath(App app)
 		case App::SlamPost: return RPV_SLAM_POST_EXE;
 		case App::Match: return RPV_MATCH_EXE;
 		case App::Merge: return RPV_MERGE_EXE;
+		case App::Localize: return RPV_LOCALIZE_EXE;
 	}
 	return "";
 }

@@ -24,6 +24,7 @@ enum class App
 	SlamPost,
 	Match,
 	Merge,
+	Localize,
 };
 
 /** "rpv-convert", ... */

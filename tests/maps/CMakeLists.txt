@@ -15,3 +15,13 @@ if(BUILD_SHARED_LIBS)
     COMMAND plugin_probe $<TARGET_FILE:mrpt_rpv>
             ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/segmentmap/lse_arena.segmentmap.gz)
 endif()
+
+# rpv-bench-localize: MRPT's particle filter on CSegmentMap vs on the grid
+# (benchmark, never a test).
+if(RPV_BUILD_BENCH)
+  find_package(mrpt-tclap REQUIRED)
+  add_executable(rpv-bench-localize bench/bench_localize.cpp)
+  target_link_libraries(rpv-bench-localize PRIVATE rpv_synth mrpt_rpv::io mrpt::tclap)
+  target_compile_definitions(rpv-bench-localize PRIVATE RPV_SHARE_DIR="${PROJECT_SOURCE_DIR}/share")
+  rpv_set_warnings(rpv-bench-localize)
+endif()

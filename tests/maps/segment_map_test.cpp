@@ -449,10 +449,42 @@ TEST(SegmentMap, TheLikelihoodFieldIsTheFormulaOfItsOptions)
 				used++;
 			}
 			const double expected = average ? std::log(sum / used) : sum;
-			EXPECT_NEAR(m.computeLikelihoodField(pts, pose), expected, 1e-9) << squared << average;
+			// Distances are floats in the likelihood field's index.
+			EXPECT_NEAR(m.computeLikelihoodField(pts, pose), expected, 1e-5) << squared << average;
 		}
 	mrpt::maps::CSimplePointsMap none;
 	EXPECT_EQ(m.computeLikelihoodField(none, {}), -100);
+}
+
+TEST(SegmentMap, TheLikelihoodFieldAgreesWithBruteForceOnARandomMap)
+{
+	auto& rng = mrpt::random::getRandomGenerator();
+	rng.randomize(11);
+	std::vector<TSegment2D> segs;
+	for (int i = 0; i < 150; i++)
+	{
+		const TPoint2D a(rng.drawUniform(-30, 30), rng.drawUniform(-20, 20));
+		const double len = rng.drawUniform(0, 4), th = rng.drawUniform(-M_PI, M_PI);
+		segs.emplace_back(a, TPoint2D(a.x + len * std::cos(th), a.y + len * std::sin(th)));
+	}
+	for (const double cap : {0.1, 0.3, 1.5})
+	{
+		CSegmentMap m(segs);
+		m.likelihoodOptions.LF_maxCorrsDistance = cap;
+		m.likelihoodOptions.LF_decimation = 1;
+		const auto& o = m.likelihoodOptions;
+		// One point at a time: the field at that point, against brute force.
+		for (int i = 0; i < 3000; i++)
+		{
+			mrpt::maps::CSimplePointsMap one;
+			const TPoint2D p(rng.drawUniform(-35, 35), rng.drawUniform(-25, 25));
+			one.insertPoint(static_cast<float>(p.x), static_cast<float>(p.y));
+			const double d = std::min(cap, nearestBrute(segs, {double(float(p.x)), double(float(p.y))}).second);
+			const double expected = std::log(o.LF_zRandom / o.LF_maxRange + o.LF_zHit * std::exp(-0.5 * d * d / (o.LF_stdHit * o.LF_stdHit)));
+			// Float distances relative to the index corner (up to 70 m away).
+			ASSERT_NEAR(m.computeLikelihoodField(one, {}), expected, 1e-4) << "cap " << cap << " at " << p;
+		}
+	}
 }
 
 TEST(SegmentMap, RefusesObservationsAndClears)

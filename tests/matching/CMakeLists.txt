@@ -1,5 +1,6 @@
 # Tests of scan matching and map merging (issue 6): the library on synthetic
-# maps, and the apps rpv-slam-post, rpv-match and rpv-merge as subprocesses.
+# maps, and the apps rpv-slam-post, rpv-match, rpv-merge and rpv-localize as
+# subprocesses.
 foreach(t matching_test merging_test)
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE mrpt_rpv::mrpt_rpv GTest::gtest_main Threads::Threads)
@@ -8,7 +9,7 @@ foreach(t matching_test merging_test)
 endforeach()
 
 # The apps as subprocesses (only when they are built).
-if(TARGET rpv-slam-post AND TARGET rpv-match AND TARGET rpv-merge)
+if(TARGET rpv-slam-post AND TARGET rpv-match AND TARGET rpv-merge AND TARGET rpv-localize)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(matching_apps_test apps_test.cpp)
   target_link_libraries(matching_apps_test PRIVATE mrpt_rpv::io nlohmann_json::nlohmann_json
@@ -17,8 +18,9 @@ if(TARGET rpv-slam-post AND TARGET rpv-match AND TARGET rpv-merge)
     RPV_SHARE_DIR="${PROJECT_SOURCE_DIR}/share"
     RPV_SLAM_POST_EXE="$<TARGET_FILE:rpv-slam-post>"
     RPV_MATCH_EXE="$<TARGET_FILE:rpv-match>"
-    RPV_MERGE_EXE="$<TARGET_FILE:rpv-merge>")
-  add_dependencies(matching_apps_test rpv-slam-post rpv-match rpv-merge)
+    RPV_MERGE_EXE="$<TARGET_FILE:rpv-merge>"
+    RPV_LOCALIZE_EXE="$<TARGET_FILE:rpv-localize>")
+  add_dependencies(matching_apps_test rpv-slam-post rpv-match rpv-merge rpv-localize)
   rpv_set_warnings(matching_apps_test)
   gtest_discover_tests(matching_apps_test TEST_PREFIX "matching.apps." DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 120)

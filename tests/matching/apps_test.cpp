@@ -11,8 +11,14 @@
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/poses/CPose3DPDFGaussian.h>
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/serialization/CArchive.h>
 #include <mrpt_rpv/io/map_loader.h>
+#include <mrpt_rpv/io/segment_map_file.h>
 #include <mrpt_rpv/io/segments_io.h>
+#include <mrpt_rpv/maps/CSegmentMap.h>
+#include <mrpt_rpv/maps/localization.h>
 #include <mrpt_rpv/align/merging.h>
 #include <nlohmann/json.hpp>
 #include <stdlib.h>
@@ -87,6 +93,7 @@ Run runApp(const std::string& exe, const std::vector<std::string>& args)
 Run slamPost(const std::vector<std::string>& a) { return runApp(RPV_SLAM_POST_EXE, a); }
 Run match(const std::vector<std::string>& a) { return runApp(RPV_MATCH_EXE, a); }
 Run merge(const std::vector<std::string>& a) { return runApp(RPV_MERGE_EXE, a); }
+Run localize(const std::vector<std::string>& a) { return runApp(RPV_LOCALIZE_EXE, a); }
 
 /** The floor plan with a second wing (as merging_test's). */
 std::vector<TSegment2D> building()
@@ -405,6 +412,160 @@ TEST(RpvMatch, BadInputExits2NamingTheFile)
 		EXPECT_TRUE(mentions(r, c.mention)) << "expected '" << c.mention << "' in: " << r.err;
 		EXPECT_FALSE(fs::exists(d / "p.csv")) << c.mention;
 	}
+}
+
+// --- rpv-localize --------------------------------------------------------------------
+
+namespace
+{
+/** The building as a grid file (walls drawn through cell centres, free
+ * inside its box, unknown outside), for --grid. */
+void writeGridOfBuilding(const std::string& path)
+{
+	mrpt::maps::COccupancyGridMap2D g(-1, 30, -1, 14, 0.05f);
+	g.fill(0.5f);
+	for (int cy = g.y2idx(0.0); cy <= g.y2idx(12.5); cy++)
+		for (int cx = g.x2idx(0.0); cx <= g.x2idx(28.0); cx++) g.setCell(cx, cy, 0.95f);
+	for (const auto& s : building())
+		for (double t = 0; t <= 1; t += 0.005 / std::max(0.01, s.length()))
+			g.setPos(float(s.point1.x + t * (s.point2.x - s.point1.x)), float(s.point1.y + t * (s.point2.y - s.point1.y)), 0.02f);
+	mrpt::io::CFileGZOutputStream f(path);
+	mrpt::serialization::archiveFrom(f) << g;
+}
+
+/** The numeric rows of a CSV (comment and header lines skipped). */
+std::vector<std::vector<double>> numericRows(const std::string& path)
+{
+	std::vector<std::vector<double>> rows;
+	std::ifstream f(path);
+	for (std::string line; std::getline(f, line);)
+	{
+		if (line.empty() || !(std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-')) continue;
+		std::vector<double> r;
+		std::stringstream ss(line);
+		for (std::string v; std::getline(ss, v, ',');) r.push_back(std::stod(v));
+		rows.push_back(r);
+	}
+	return rows;
+}
+
+/** rpv-localize's CSV after the first steps against the true path. */
+void expectEndsAtTheTruth(const std::string& csv, double tol)
+{
+	const auto rows = numericRows(csv);
+	const auto truth = truePath();
+	ASSERT_EQ(rows.size(), truth.size());
+	for (size_t i = 3; i < rows.size(); i++)
+	{
+		EXPECT_NEAR(rows[i][3], truth[i].x, tol) << "scan " << i;
+		EXPECT_NEAR(rows[i][4], truth[i].y, tol) << "scan " << i;
+		EXPECT_GT(rows[i][9], 0) << "ess";
+	}
+}
+}  // namespace
+
+TEST(RpvLocalize, TracksARawlogOnEveryKindOfMap)
+{
+	TempDir d;
+	writeCsv(d / "map.csv", building());
+	mrpt_rpv::io::writeSegmentMapFile(d / "map.segmentmap.gz", mrpt_rpv::CSegmentMap(building()));
+	writeGridOfBuilding(d / "grid.gridmap.gz");
+	writeRawlog(d / "run.rawlog");
+	const std::vector<std::vector<std::string>> maps = {
+		{d / "map.csv"}, {d / "map.segmentmap.gz"}, {"--grid", d / "grid.gridmap.gz"}};
+	for (const auto& m : maps)
+	{
+		std::vector<std::string> args = m;
+		args.insert(args.end(), {d / "run.rawlog", "--init", "2.2,2.3,4", "--particles", "800", "-o", d / "p.csv"});
+		const auto r = localize(args);
+		ASSERT_EQ(r.code, 0) << m.back() << ": " << r.err;
+		EXPECT_TRUE(mentions(r, "median update")) << r.err;
+		expectEndsAtTheTruth(d / "p.csv", 0.15);
+	}
+}
+
+TEST(RpvLocalize, TheSameSeedGivesTheSameCsv)
+{
+	TempDir d;
+	writeCsv(d / "map.csv", building());
+	writeRawlog(d / "run.rawlog");
+	std::string first;
+	for (const char* out : {"a.csv", "b.csv"})
+	{
+		const auto r = localize({d / "map.csv", d / "run.rawlog", "--init", "2,2.5,0", "--particles", "300", "-o", d / out, "-q"});
+		ASSERT_EQ(r.code, 0) << r.err;
+		EXPECT_TRUE(r.err.empty()) << "--quiet: " << r.err;
+	}
+	// Same poses (the update times differ).
+	const auto a = numericRows(d / "a.csv"), b = numericRows(d / "b.csv");
+	ASSERT_EQ(a.size(), b.size());
+	for (size_t i = 0; i < a.size(); i++)
+		for (size_t c = 0; c < 10; c++) EXPECT_EQ(a[i][c], b[i][c]) << "row " << i << " column " << c;
+}
+
+TEST(RpvLocalize, DumpConfigIsAValidIniOfTheEffectiveOptions)
+{
+	TempDir d;
+	writeText(d / "c.ini", "[LOCALIZE]\nparticles = 123\n[LIKELIHOOD]\nLF_stdHit = 0.2\n");
+	const auto r = localize({"--dump-config", "--config", d / "c.ini"});
+	ASSERT_EQ(r.code, 0) << r.err;
+	for (const char* s : {"[LOCALIZE]", "[LIKELIHOOD]", "[RPV]", "particles", "LF_stdHit"})
+		EXPECT_NE(r.out.find(s), std::string::npos) << s;
+	writeText(d / "dumped.ini", r.out);
+	mrpt::config::CConfigFile ini(d / "dumped.ini");
+	mrpt_rpv::LocalizationOptions o;
+	o.loadFromConfigFile(ini, "LOCALIZE");
+	EXPECT_EQ(o.particles, 123u);
+	mrpt_rpv::SegmentMapLikelihoodOptions l;
+	l.loadFromConfigFile(ini, "LIKELIHOOD");
+	EXPECT_EQ(l.LF_stdHit, 0.2);
+}
+
+TEST(RpvLocalize, BadInputExits2NamingTheProblemAndWritesNothing)
+{
+	TempDir d;
+	writeCsv(d / "map.csv", building());
+	writeRawlog(d / "run.rawlog");
+	writeSimpleMap(d / "kf.simplemap.gz");
+	writeText(d / "bad.ini", "[LOCALIZE]\nparticels = 10\n");
+	writeText(d / "range.ini", "[LIKELIHOOD]\nLF_zHit = 2\n");
+	writeText(d / "corrupt.segmentmap.gz", "\x1f\x8b not a segment map");
+	struct Case
+	{
+		std::vector<std::string> args;
+		std::string mention;
+	};
+	const std::string rl = d / "run.rawlog";
+	const std::vector<Case> cases = {
+		{{d / "map.csv", rl}, "--init X,Y,PHI or --global"},
+		{{d / "map.csv", rl, "--init", "1,1,0", "--global"}, "--init X,Y,PHI or --global"},
+		{{d / "map.csv", rl, "--init", "1,1"}, "--init"},
+		{{d / "missing.csv", rl, "--global"}, "missing.csv: no such file"},
+		{{d / "map.csv", d / "missing.rawlog", "--global"}, "missing.rawlog"},
+		{{d / "map.csv", d / "kf.simplemap.gz", "--global"}, "not a rawlog"},
+		{{d / "corrupt.segmentmap.gz", rl, "--global"}, "corrupt.segmentmap.gz"},
+		{{d / "map.csv", rl, "--global", "--particles", "0"}, "--particles"},
+		{{d / "map.csv", rl, "--global", "--config", d / "bad.ini"}, "particels"},
+		{{d / "map.csv", rl, "--global", "--config", d / "range.ini"}, "LF_zHit"},
+		{{"--grid", d / "missing.gridmap.gz", rl, "--global"}, "missing.gridmap.gz"},
+		{{d / "map.csv"}, "give MAP and RAWLOG"},
+	};
+	for (const auto& c : cases)
+	{
+		auto args = c.args;
+		args.insert(args.end(), {"-o", d / "p.csv"});
+		const auto r = localize(args);
+		EXPECT_EQ(r.code, 2) << c.mention << ": " << r.err;
+		EXPECT_TRUE(mentions(r, c.mention)) << "expected '" << c.mention << "' in: " << r.err;
+		EXPECT_FALSE(fs::exists(d / "p.csv")) << c.mention;
+	}
+	// An output that is an input, and an output that is not a CSV.
+	for (const auto& out : {d / "map.csv", d / "p.txt"})
+	{
+		const auto r = localize({d / "map.csv", rl, "--global", "-o", out});
+		EXPECT_EQ(r.code, 2) << out << ": " << r.err;
+	}
+	EXPECT_EQ(mrpt_rpv::io::readSegments(d / "map.csv").segments.size(), building().size());
 }
 
 // --- rpv-slam-post -----------------------------------------------------------------

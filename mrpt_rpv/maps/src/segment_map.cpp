@@ -177,6 +177,188 @@ const mrpt::maps::CPointsMap& asPointsMap(const mrpt::maps::CMetricMap* m, const
 }
 }  // namespace
 
+// --- the likelihood field's index -------------------------------------------------
+
+namespace detail
+{
+/** A bucket grid for the likelihood field: each bucket lists (as floats,
+ * relative to the grid's corner, laid out bucket by bucket) the segments
+ * within LF_maxCorrsDistance of it, so a query reads one bucket, and most
+ * buckets (far from walls) are empty. */
+struct LikelihoodIndex
+{
+	struct Seg
+	{
+		float ax, ay, dx, dy, inv_len2;
+	};
+	double cap = 0;	 //!< the LF_maxCorrsDistance it was built for
+	double x0 = 0, y0 = 0, cell = 1;
+	float inv_cell = 1, cap2 = 0;
+	int w = 0, h = 0;
+	std::vector<uint32_t> start;  //!< bucket k: segs[start[k] .. start[k+1])
+	std::vector<Seg> segs;
+
+	/** min(d^2, cap^2), d the distance from (x, y) to the nearest segment. */
+	float d2(double x, double y) const { return d2Local(static_cast<float>(x - x0), static_cast<float>(y - y0)); }
+
+	/** d2() of a point given relative to the corner (x0, y0). */
+	float d2Local(float fx, float fy) const
+	{
+		const int cx = static_cast<int>(fx * inv_cell), cy = static_cast<int>(fy * inv_cell);
+		if (fx < 0 || fy < 0 || cx >= w || cy >= h) return cap2;
+		const size_t k = static_cast<size_t>(cy) * static_cast<size_t>(w) + static_cast<size_t>(cx);
+		float best = cap2;
+		for (uint32_t i = start[k]; i < start[k + 1]; i++)
+		{
+			const Seg& g = segs[i];
+			const float px = fx - g.ax, py = fy - g.ay;
+			const float t = std::clamp((px * g.dx + py * g.dy) * g.inv_len2, 0.0f, 1.0f);
+			const float ex = px - t * g.dx, ey = py - t * g.dy;
+			best = std::min(best, ex * ex + ey * ey);
+		}
+		return best;
+	}
+
+	/** The likelihood as a function of d^2 in [0, cap^2] (kLutSize + 1
+	 * samples, linear in between): log(lik) and lik, so that the field
+	 * costs no exp() nor log() per point. Made for these options: */
+	static constexpr int kLutSize = 256;
+	double std_hit = 0, z_hit = 0, z_random = 0, max_range = 0;
+	bool square = false;
+	float lut_scale = 0;  //!< kLutSize / cap^2
+	std::vector<float> log_lik, lik;
+
+	bool madeFor(const SegmentMapLikelihoodOptions& o) const
+	{
+		return cap == o.LF_maxCorrsDistance && std_hit == o.LF_stdHit && z_hit == o.LF_zHit &&
+			   z_random == o.LF_zRandom && max_range == o.LF_maxRange && square == o.LF_useSquareDist;
+	}
+
+	void makeTables(const SegmentMapLikelihoodOptions& o)
+	{
+		std_hit = o.LF_stdHit, z_hit = o.LF_zHit, z_random = o.LF_zRandom, max_range = o.LF_maxRange;
+		square = o.LF_useSquareDist;
+		const double c2 = o.LF_maxCorrsDistance * o.LF_maxCorrsDistance;
+		lut_scale = static_cast<float>(kLutSize / c2);
+		log_lik.resize(kLutSize + 2);
+		lik.resize(kLutSize + 2);
+		for (int i = 0; i <= kLutSize + 1; i++)
+		{
+			double d2 = std::min(c2, c2 * i / kLutSize);
+			if (square) d2 *= d2;
+			const double l = z_random / max_range + z_hit * std::exp(-0.5 * d2 / (std_hit * std_hit));
+			lik[size_t(i)] = static_cast<float>(l);
+			log_lik[size_t(i)] = static_cast<float>(std::log(l));
+		}
+	}
+
+	/** tab (log_lik or lik) at d2 in [0, cap^2]. */
+	float at(const std::vector<float>& tab, float d2) const
+	{
+		const float f = d2 * lut_scale;
+		const int i = std::min(static_cast<int>(f), kLutSize);
+		const float t = f - static_cast<float>(i);
+		return tab[size_t(i)] + t * (tab[size_t(i) + 1] - tab[size_t(i)]);
+	}
+
+	size_t bytes() const
+	{
+		return sizeof(*this) + start.capacity() * sizeof(uint32_t) + segs.capacity() * sizeof(Seg) +
+			   (log_lik.capacity() + lik.capacity()) * sizeof(float);
+	}
+};
+}  // namespace detail
+
+namespace
+{
+/** Buckets beyond this many: the buckets grow (very large maps). */
+constexpr double kMaxLfBuckets = 4.0e6;
+
+/** Distance between a segment and the box [x0, x1] x [y0, y1] (0 if they
+ * meet): apart, the closest pair is an end point and the box, or a corner
+ * and the segment. */
+double segmentBoxDistance(const TSegment2D& sg, double x0, double y0, double x1, double y1)
+{
+	// Liang-Barsky: does the segment enter the box?
+	double t0 = 0, t1 = 1;
+	const double dx = sg.point2.x - sg.point1.x, dy = sg.point2.y - sg.point1.y;
+	bool meets = true;
+	for (const auto& [p, q] : {std::pair{-dx, sg.point1.x - x0}, {dx, x1 - sg.point1.x}, {-dy, sg.point1.y - y0},
+			 {dy, y1 - sg.point1.y}})
+	{
+		if (p == 0)
+		{
+			if (q < 0) meets = false;
+			continue;
+		}
+		const double r = q / p;
+		if (p < 0)
+			t0 = std::max(t0, r);
+		else
+			t1 = std::min(t1, r);
+	}
+	if (meets && t0 <= t1) return 0;
+	auto pointBox = [&](const TPoint2D& p) {
+		return std::hypot(std::max({x0 - p.x, 0.0, p.x - x1}), std::max({y0 - p.y, 0.0, p.y - y1}));
+	};
+	double d = std::min(pointBox(sg.point1), pointBox(sg.point2));
+	for (const TPoint2D& c : {TPoint2D(x0, y0), TPoint2D(x1, y0), TPoint2D(x0, y1), TPoint2D(x1, y1)})
+		d = std::min(d, sg.distance(c));
+	return d;
+}
+
+std::shared_ptr<detail::LikelihoodIndex> buildLikelihoodIndex(const std::vector<TSegment2D>& segments, double cap)
+{
+	auto ix = std::make_shared<detail::LikelihoodIndex>();
+	ix->cap = cap;
+	ix->cap2 = static_cast<float>(cap * cap);
+	if (segments.empty()) return ix;
+	double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+	for (const auto& sg : segments)
+		for (const TPoint2D& p : {sg.point1, sg.point2})
+			x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+	x0 -= cap, y0 -= cap, x1 += cap, y1 += cap;
+	// Buckets two reaches wide: few of them (memory), few segments in each
+	// (time).
+	double cell = std::clamp(3 * cap, 0.25, 2.0);
+	while ((x1 - x0) / cell * (y1 - y0) / cell > kMaxLfBuckets) cell *= 2;
+	ix->x0 = x0, ix->y0 = y0, ix->cell = cell;
+	ix->inv_cell = static_cast<float>(1.0 / cell);
+	ix->w = static_cast<int>(std::floor((x1 - x0) / cell)) + 1;
+	ix->h = static_cast<int>(std::floor((y1 - y0) / cell)) + 1;
+	const size_t nb = static_cast<size_t>(ix->w) * static_cast<size_t>(ix->h);
+	// A segment goes into every bucket whose square comes within cap of it.
+	auto forEachBucket = [&](const TSegment2D& sg, auto&& f) {
+		const int bx0 = std::max(0, static_cast<int>(std::floor((std::min(sg.point1.x, sg.point2.x) - cap - x0) / cell)));
+		const int bx1 = std::min(ix->w - 1, static_cast<int>(std::floor((std::max(sg.point1.x, sg.point2.x) + cap - x0) / cell)));
+		const int by0 = std::max(0, static_cast<int>(std::floor((std::min(sg.point1.y, sg.point2.y) - cap - y0) / cell)));
+		const int by1 = std::min(ix->h - 1, static_cast<int>(std::floor((std::max(sg.point1.y, sg.point2.y) + cap - y0) / cell)));
+		for (int by = by0; by <= by1; by++)
+			for (int bx = bx0; bx <= bx1; bx++)
+			{
+				const double bx0m = x0 + bx * cell, by0m = y0 + by * cell;
+				if (segmentBoxDistance(sg, bx0m, by0m, bx0m + cell, by0m + cell) <= cap)
+					f(static_cast<size_t>(by) * static_cast<size_t>(ix->w) + static_cast<size_t>(bx));
+			}
+	};
+	std::vector<uint32_t> count(nb + 1, 0);
+	for (const auto& sg : segments) forEachBucket(sg, [&](size_t k) { count[k + 1]++; });
+	for (size_t k = 0; k < nb; k++) count[k + 1] += count[k];
+	ix->start = count;
+	ix->segs.resize(count[nb]);
+	std::vector<uint32_t> fill(count.begin(), count.end() - 1);
+	for (const auto& sg : segments)
+	{
+		const double dx = sg.point2.x - sg.point1.x, dy = sg.point2.y - sg.point1.y;
+		const double len2 = dx * dx + dy * dy;
+		const detail::LikelihoodIndex::Seg g{static_cast<float>(sg.point1.x - x0), static_cast<float>(sg.point1.y - y0),
+			static_cast<float>(dx), static_cast<float>(dy), len2 > 0 ? static_cast<float>(1.0 / len2) : 0.0f};
+		forEachBucket(sg, [&](size_t k) { ix->segs[fill[k]++] = g; });
+	}
+	return ix;
+}
+}  // namespace
+
 // --- SegmentMapGraph ---------------------------------------------------------
 
 bool SegmentMapGraph::operator==(const SegmentMapGraph& o) const
@@ -256,6 +438,33 @@ void CSegmentMap::dropIndex()
 {
 	std::lock_guard<std::mutex> lock(m_index_mutex);
 	m_index.reset();
+	m_lf_index.reset();
+}
+
+std::shared_ptr<const detail::LikelihoodIndex> CSegmentMap::likelihoodIndex() const
+{
+	const double cap = likelihoodOptions.LF_maxCorrsDistance;
+	std::lock_guard<std::mutex> lock(m_index_mutex);
+	if (!m_lf_index || !m_lf_index->madeFor(likelihoodOptions))
+	{
+		auto ix = m_lf_index && m_lf_index->cap == cap
+					  ? std::make_shared<detail::LikelihoodIndex>(*m_lf_index)
+					  : buildLikelihoodIndex(m_segments, cap);
+		ix->makeTables(likelihoodOptions);
+		m_lf_index = ix;
+	}
+	return m_lf_index;
+}
+
+size_t CSegmentMap::memoryBytes() const
+{
+	size_t b = sizeof(*this) + m_segments.capacity() * sizeof(TSegment2D) +
+			   m_graph.vertices.capacity() * sizeof(TPoint2D) +
+			   (m_graph.walls.capacity() + m_graph.doors.capacity()) * sizeof(WallEdge);
+	std::lock_guard<std::mutex> lock(m_index_mutex);
+	if (m_lf_index) b += m_lf_index->bytes();
+	if (m_index) b += sizeof(SegmentIndex) + m_index->segments().capacity() * sizeof(TSegment2D);  // + its buckets
+	return b;
 }
 
 std::shared_ptr<const SegmentIndex> CSegmentMap::index(double reach) const
@@ -406,12 +615,12 @@ double CSegmentMap::computeLikelihoodField(
 	const SegmentMapLikelihoodOptions& o = likelihoodOptions;
 	const size_t n = points.size();
 	if (n == 0) return -100;  // as the grid: no way to weigh it
-	const double z_random = o.LF_zRandom / o.LF_maxRange;
-	const double q_hit = -0.5 / (o.LF_stdHit * o.LF_stdHit);
-	const double cap = o.LF_maxCorrsDistance;
 	const size_t step = n < 10 ? 1 : std::max<uint32_t>(1, o.LF_decimation);
-	const auto idx = m_segments.empty() ? nullptr : index(cap);
-	const double c = std::cos(pose.phi()), s = std::sin(pose.phi());
+	const auto idx = likelihoodIndex();
+	const std::vector<float>& tab = o.LF_alternateAverageMethod ? idx->lik : idx->log_lik;
+	// The pose relative to the index's corner, in floats (as the points).
+	const float c = static_cast<float>(std::cos(pose.phi())), s = static_cast<float>(std::sin(pose.phi()));
+	const float ox = static_cast<float>(pose.x() - idx->x0), oy = static_cast<float>(pose.y() - idx->y0);
 	const auto& xs = points.getPointsBufferRef_x();
 	const auto& ys = points.getPointsBufferRef_y();
 
@@ -419,14 +628,7 @@ double CSegmentMap::computeLikelihoodField(
 	size_t used = 0;
 	for (size_t i = 0; i < n; i += step)
 	{
-		const TPoint2D g{pose.x() + c * xs[i] - s * ys[i], pose.y() + s * xs[i] + c * ys[i]};
-		double d = cap;
-		if (idx)
-			if (const auto q = idx->nearest(g, cap)) d = std::min(cap, q->distance);
-		double d2 = d * d;
-		if (o.LF_useSquareDist) d2 *= d2;
-		const double lik = z_random + o.LF_zHit * std::exp(q_hit * d2);
-		sum += o.LF_alternateAverageMethod ? lik : std::log(lik);
+		sum += idx->at(tab, idx->d2Local(ox + c * xs[i] - s * ys[i], oy + s * xs[i] + c * ys[i]));
 		used++;
 	}
 	return o.LF_alternateAverageMethod ? std::log(sum / static_cast<double>(used)) : sum;
@@ -435,9 +637,11 @@ double CSegmentMap::computeLikelihoodField(
 double CSegmentMap::internal_computeObservationLikelihood(
 	const mrpt::obs::CObservation& obs, const mrpt::poses::CPose3D& takenFrom) const
 {
-	const auto* scan = dynamic_cast<const mrpt::obs::CObservation2DRangeScan*>(&obs);
+	// MRPT's class id, not a dynamic_cast: this runs once per particle.
+	if (obs.GetRuntimeClass() != CLASS_ID(mrpt::obs::CObservation2DRangeScan)) return -10;
+	const auto* scan = static_cast<const mrpt::obs::CObservation2DRangeScan*>(&obs);
 	// As the grid: an observation it cannot weigh, or a tilted scan, -10.
-	if (!scan || !scan->isPlanarScan(likelihoodOptions.horizontalTolerance)) return -10;
+	if (!scan->isPlanarScan(likelihoodOptions.horizontalTolerance)) return -10;
 	mrpt::maps::CPointsMap::TInsertionOptions opts;
 	opts.minDistBetweenLaserPoints = static_cast<float>(likelihoodOptions.min_point_spacing);
 	opts.isPlanarMap = true;

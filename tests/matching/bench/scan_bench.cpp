@@ -12,6 +12,8 @@
 #include <cmath>
 #include <iostream>
 
+#include <mrpt_rpv/maps/CSegmentMap.h>
+
 #include "bench_util.h"
 #include "benches.h"
 
@@ -54,6 +56,7 @@ struct Methods
 	MethodStats ours{"mrpt_rpv::matchScan vs vector map"};
 	MethodStats icp_grid{"CICP (MRPT defaults) vs occupancy grid"};
 	MethodStats icp_pts{"CICP (MRPT defaults) vs toPointsMap(segments, 0.05)"};
+	MethodStats icp_seg{"CICP (MRPT defaults) vs CSegmentMap(segments)"};
 	/** Our results flagged ok() and those of them that succeeded. */
 	size_t ours_ok = 0, ours_ok_success = 0, ours_degenerate = 0;
 };
@@ -77,6 +80,7 @@ void benchMap(const std::string& path, const ScanBenchConfig& c, Methods& all, s
 	double vec_ms = 0;
 	const auto segs = vectorizeDefault(grid, &vec_ms);
 	const auto pts_map = mrpt_rpv::toPointsMap(segs, 0.05);
+	const mrpt_rpv::CSegmentMap seg_map(segs);
 	const mrpt_rpv::SegmentIndex index(segs, c.match);
 	const auto kfs = scansOf(sm);
 	std::cerr << path << ": " << kfs.size() << " scans, grid " << grid.getSizeX() << "x" << grid.getSizeY() << ", "
@@ -98,12 +102,16 @@ void benchMap(const std::string& path, const ScanBenchConfig& c, Methods& all, s
 			Stopwatch t2;
 			const TPose2D p_pts = runCicp(icp, *pts_map, *kfs[k].scan, guess);
 			const double t_pts = t2.ms();
+			Stopwatch t3;
+			const TPose2D p_seg = runCicp(icp, seg_map, *kfs[k].scan, guess);
+			const double t_seg = t3.ms();
 			const auto e = poseError(r.pose, kfs[k].pose);
 			for (Methods* dst : {&m, &all})
 			{
 				dst->ours.add(e, t_ours, success(e, c));
 				dst->icp_grid.add(poseError(p_grid, kfs[k].pose), t_grid, success(poseError(p_grid, kfs[k].pose), c));
 				dst->icp_pts.add(poseError(p_pts, kfs[k].pose), t_pts, success(poseError(p_pts, kfs[k].pose), c));
+				dst->icp_seg.add(poseError(p_seg, kfs[k].pose), t_seg, success(poseError(p_seg, kfs[k].pose), c));
 				dst->ours_ok += r.ok() ? 1 : 0;
 				dst->ours_ok_success += r.ok() && success(e, c) ? 1 : 0;
 				dst->ours_degenerate += r.degeneracy.degenerate ? 1 : 0;
@@ -125,7 +133,8 @@ void benchMap(const std::string& path, const ScanBenchConfig& c, Methods& all, s
 	   << MethodStats::header() << "\n"
 	   << m.ours.row() << "\n"
 	   << m.icp_grid.row() << "\n"
-	   << m.icp_pts.row() << "\n\n"
+	   << m.icp_pts.row() << "\n"
+	   << m.icp_seg.row() << "\n\n"
 	   << "ours: " << m.ours_ok << " results ok() (" << m.ours_ok_success << " of them successes), "
 	   << m.ours_degenerate << " flagged degenerate.\n";
 }
@@ -141,7 +150,8 @@ void runScanBench(const ScanBenchConfig& c, std::ostream& md)
 	   << MethodStats::header() << "\n"
 	   << all.ours.row() << "\n"
 	   << all.icp_grid.row() << "\n"
-	   << all.icp_pts.row() << "\n\n"
+	   << all.icp_pts.row() << "\n"
+	   << all.icp_seg.row() << "\n\n"
 	   << "ours: " << all.ours_ok << " results ok() (" << all.ours_ok_success << " of them successes), "
 	   << all.ours_degenerate << " flagged degenerate.\n";
 }

@@ -25,6 +25,10 @@ class CPointsMap;
 namespace mrpt_rpv
 {
 class SegmentIndex;
+namespace detail
+{
+struct LikelihoodIndex;
+}
 
 /** How a scan is weighed against the walls (the likelihood field of Thrun,
  * Burgard & Fox): the same keys, meanings and defaults as
@@ -157,6 +161,10 @@ class CSegmentMap : public mrpt::maps::CMetricMap
 	SegmentMapLikelihoodOptions likelihoodOptions;
 	SegmentMapRenderOptions renderOptions;
 
+	/** Bytes held: the segments, the graph and the indexes built so far
+	 * (the likelihood field's bucket grid after the first weighed scan). */
+	size_t memoryBytes() const;
+
 	/** Distance from p to the nearest segment, m (+inf for an empty map). */
 	double distanceToNearest(const mrpt::math::TPoint2D& p) const;
 
@@ -200,11 +208,15 @@ class CSegmentMap : public mrpt::maps::CMetricMap
 	std::vector<mrpt::math::TSegment2D> m_segments;
 	SegmentMapGraph m_graph;
 
-	/** The nearest-segment index (reach m_index_reach), built on demand. */
+	/** The nearest-segment index of the matching queries and the bucket
+	 * grid of the likelihood field, each built on first use. */
 	mutable std::mutex m_index_mutex;
 	mutable std::shared_ptr<const SegmentIndex> m_index;
+	mutable std::shared_ptr<const detail::LikelihoodIndex> m_lf_index;
 	/** The index that answers queries up to `reach` metres. */
 	std::shared_ptr<const SegmentIndex> index(double reach) const;
+	/** The likelihood field's index for the current likelihoodOptions. */
+	std::shared_ptr<const detail::LikelihoodIndex> likelihoodIndex() const;
 	void dropIndex();
 
 	void internal_clear() override;
