@@ -19,9 +19,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <cstring>
 #include <limits>
 #include <sstream>
-#include <cstring>
 #include <stdexcept>
 #include <type_traits>
 
@@ -181,10 +181,10 @@ const mrpt::maps::CPointsMap& asPointsMap(const mrpt::maps::CMetricMap* m, const
 
 namespace detail
 {
-/** A bucket grid for the likelihood field: each bucket lists (as floats,
- * relative to the grid's corner, laid out bucket by bucket) the segments
- * within LF_maxCorrsDistance of it, so a query reads one bucket, and most
- * buckets (far from walls) are empty. */
+/** A bucket grid for the likelihood field: each bucket lists the segments
+ * within LF_maxCorrsDistance of it (indices into one array of the segments
+ * as floats, relative to the grid's corner), so a query reads one bucket,
+ * and most buckets (far from walls) are empty. */
 struct LikelihoodIndex
 {
 	struct Seg
@@ -195,8 +195,9 @@ struct LikelihoodIndex
 	double x0 = 0, y0 = 0, cell = 1;
 	float inv_cell = 1, cap2 = 0;
 	int w = 0, h = 0;
-	std::vector<uint32_t> start;  //!< bucket k: segs[start[k] .. start[k+1])
-	std::vector<Seg> segs;
+	std::vector<uint32_t> start;  //!< bucket k: segs[ids[start[k] .. start[k+1])]
+	std::vector<uint32_t> ids;
+	std::vector<Seg> segs;	//!< one per segment
 
 	/** min(d^2, cap^2), d the distance from (x, y) to the nearest segment. */
 	float d2(double x, double y) const { return d2Local(static_cast<float>(x - x0), static_cast<float>(y - y0)); }
@@ -210,7 +211,7 @@ struct LikelihoodIndex
 		float best = cap2;
 		for (uint32_t i = start[k]; i < start[k + 1]; i++)
 		{
-			const Seg& g = segs[i];
+			const Seg& g = segs[ids[i]];
 			const float px = fx - g.ax, py = fy - g.ay;
 			const float t = std::clamp((px * g.dx + py * g.dy) * g.inv_len2, 0.0f, 1.0f);
 			const float ex = px - t * g.dx, ey = py - t * g.dy;
@@ -263,7 +264,7 @@ struct LikelihoodIndex
 
 	size_t bytes() const
 	{
-		return sizeof(*this) + start.capacity() * sizeof(uint32_t) + segs.capacity() * sizeof(Seg) +
+		return sizeof(*this) + (start.capacity() + ids.capacity()) * sizeof(uint32_t) + segs.capacity() * sizeof(Seg) +
 			   (log_lik.capacity() + lik.capacity()) * sizeof(float);
 	}
 };
@@ -345,15 +346,17 @@ std::shared_ptr<detail::LikelihoodIndex> buildLikelihoodIndex(const std::vector<
 	for (const auto& sg : segments) forEachBucket(sg, [&](size_t k) { count[k + 1]++; });
 	for (size_t k = 0; k < nb; k++) count[k + 1] += count[k];
 	ix->start = count;
-	ix->segs.resize(count[nb]);
+	ix->ids.resize(count[nb]);
+	ix->segs.reserve(segments.size());
 	std::vector<uint32_t> fill(count.begin(), count.end() - 1);
-	for (const auto& sg : segments)
+	for (size_t i = 0; i < segments.size(); i++)
 	{
+		const TSegment2D& sg = segments[i];
 		const double dx = sg.point2.x - sg.point1.x, dy = sg.point2.y - sg.point1.y;
 		const double len2 = dx * dx + dy * dy;
-		const detail::LikelihoodIndex::Seg g{static_cast<float>(sg.point1.x - x0), static_cast<float>(sg.point1.y - y0),
-			static_cast<float>(dx), static_cast<float>(dy), len2 > 0 ? static_cast<float>(1.0 / len2) : 0.0f};
-		forEachBucket(sg, [&](size_t k) { ix->segs[fill[k]++] = g; });
+		ix->segs.push_back({static_cast<float>(sg.point1.x - x0), static_cast<float>(sg.point1.y - y0),
+			static_cast<float>(dx), static_cast<float>(dy), len2 > 0 ? static_cast<float>(1.0 / len2) : 0.0f});
+		forEachBucket(sg, [&](size_t k) { ix->ids[fill[k]++] = static_cast<uint32_t>(i); });
 	}
 	return ix;
 }
@@ -463,7 +466,8 @@ size_t CSegmentMap::memoryBytes() const
 			   (m_graph.walls.capacity() + m_graph.doors.capacity()) * sizeof(WallEdge);
 	std::lock_guard<std::mutex> lock(m_index_mutex);
 	if (m_lf_index) b += m_lf_index->bytes();
-	if (m_index) b += sizeof(SegmentIndex) + m_index->segments().capacity() * sizeof(TSegment2D);  // + its buckets
+	// The matching index's own buckets are private to it: not counted.
+	if (m_index) b += sizeof(SegmentIndex) + m_index->segments().capacity() * sizeof(TSegment2D);
 	return b;
 }
 

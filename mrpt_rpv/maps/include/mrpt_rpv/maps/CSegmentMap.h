@@ -161,8 +161,10 @@ class CSegmentMap : public mrpt::maps::CMetricMap
 	SegmentMapLikelihoodOptions likelihoodOptions;
 	SegmentMapRenderOptions renderOptions;
 
-	/** Bytes held: the segments, the graph and the indexes built so far
-	 * (the likelihood field's bucket grid after the first weighed scan). */
+	/** Bytes held: the segments, the graph and the likelihood field's
+	 * bucket grid and tables (built with the first weighed scan); of the
+	 * matching index (built by the first match) only its copy of the
+	 * segments. */
 	size_t memoryBytes() const;
 
 	/** Distance from p to the nearest segment, m (+inf for an empty map). */
