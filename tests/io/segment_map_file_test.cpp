@@ -104,7 +104,7 @@ TEST(SegmentMapFile, BadFilesAreInputErrorsNamingTheProblem)
 	rpv_io_test::writeFile(d / "empty.segmentmap", "");
 	EXPECT_NE(errorOf(d / "empty.segmentmap").find("empty"), std::string::npos);
 	rpv_io_test::writeFile(d / "text.segmentmap", "x1,y1,x2,y2\n0,0,1,1\n");
-	EXPECT_NE(errorOf(d / "text.segmentmap").find("corrupt"), std::string::npos) << errorOf(d / "text.segmentmap");
+	EXPECT_NE(errorOf(d / "text.segmentmap").find("not an MRPT archive"), std::string::npos) << errorOf(d / "text.segmentmap");
 	// Another MRPT class.
 	{
 		auto g = rpv_test::makeGrid(10, 10);

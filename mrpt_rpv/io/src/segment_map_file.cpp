@@ -8,6 +8,9 @@
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <algorithm>
+#include <cctype>
+
 #include "file_bytes.h"
 #include "text_util.h"
 
@@ -33,6 +36,23 @@ CSegmentMap readSegmentMapFile(const std::string& path, uint64_t max_bytes)
 	ByteSource bytes(path);
 	bytes.readAll(max_bytes, "more than " + std::to_string(max_bytes) + " bytes of data: not a segment map this reader accepts");
 	if (bytes.size() == 0) throw InputError(path, "empty file: not a segment map");
+	// The class name first: MRPT would deserialize whatever class the file
+	// names (a crafted grid claiming a billion cells, ...). An archive starts
+	// with the name's length | 0x80, then the name.
+	const std::string name = CSegmentMap::GetRuntimeClassIdStatic().className;
+	const auto& b = bytes.data();
+	if (b.size() < 1 + name.size() || b[0] != uint8_t(name.size() | 0x80) ||
+		std::string(b.begin() + 1, b.begin() + 1 + long(name.size())) != name)
+	{
+		std::string claimed;
+		if (!b.empty() && (b[0] & 0x80) && b.size() >= 1 + size_t(b[0] & 0x7f))
+			claimed = std::string(b.begin() + 1, b.begin() + 1 + (b[0] & 0x7f));
+		const bool printable = !claimed.empty() && std::all_of(claimed.begin(), claimed.end(), [](char c) {
+			return std::isalnum(static_cast<unsigned char>(c)) || c == ':' || c == '_';
+		});
+		throw InputError(path, printable ? "holds a " + claimed + ", not a " + name
+										 : "not an MRPT archive of a " + name + " (corrupt, or another kind of file)");
+	}
 	mrpt::serialization::CSerializable::Ptr obj;
 	size_t end = 0;
 	try

@@ -602,11 +602,6 @@ float CSegmentMap::squareDistanceToClosestCorrespondence(float x0, float y0) con
 
 // --- likelihood --------------------------------------------------------------------
 
-bool CSegmentMap::canComputeObservationLikelihood(const mrpt::obs::CObservation& obs) const
-{
-	return internal_canComputeObservationLikelihood(obs);
-}
-
 bool CSegmentMap::internal_canComputeObservationLikelihood(const mrpt::obs::CObservation& obs) const
 {
 	const auto* scan = dynamic_cast<const mrpt::obs::CObservation2DRangeScan*>(&obs);

@@ -34,7 +34,8 @@ struct LikelihoodIndex;
  * Burgard & Fox): the same keys, meanings and defaults as
  * COccupancyGridMap2D::TLikelihoodOptions' likelihood field
  * (likelihoodMethod = lmLikelihoodField_Thrun), with the distance to the
- * nearest wall measured exactly to the segments instead of to cell centres.
+ * nearest wall measured to the segments (in float precision) instead of to
+ * cell centres.
  * Per scan point (every LF_decimation-th), with d the distance to the
  * nearest wall capped at LF_maxCorrsDistance:
  *   lik = LF_zRandom / LF_maxRange + LF_zHit * exp(-d^2 / (2 LF_stdHit^2))
@@ -125,7 +126,8 @@ struct SegmentMapGraph
  *   point of a segment is a distinct reference point).
  * - Likelihood of a CObservation2DRangeScan: the likelihood field of
  *   SegmentMapLikelihoodOptions (particle filters:
- *   CMonteCarloLocalization2D).
+ *   CMonteCarloLocalization2D); canComputeObservationLikelihood() is true
+ *   for planar 2D scans (and genericMapParams.enableObservationLikelihood).
  * - insertObservation() refuses every observation (returns false): a vector
  *   map is made by vectorizing a grid, not by inserting scans.
  * - Serialization (version 0): the generic map parameters, the segments,
@@ -191,7 +193,6 @@ class CSegmentMap : public mrpt::maps::CMetricMap
 		const mrpt::poses::CPose3D& otherMapPose,
 		const mrpt::maps::TMatchingRatioParams& params) const override;
 	float squareDistanceToClosestCorrespondence(float x0, float y0) const override;
-	bool canComputeObservationLikelihood(const mrpt::obs::CObservation& obs) const override;
 	/** Writes <prefix>_segments.txt: "x1 y1 x2 y2" per line, metres. */
 	void saveMetricMapRepresentationToFile(const std::string& filNamePrefix) const override;
 	/** Walls as lines (renderOptions.wall_height == 0) or as vertical
