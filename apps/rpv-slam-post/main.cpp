@@ -50,7 +50,7 @@ OUTPUTS (in OUTDIR, for each input NAME)
                             "slam_post" (input, keyframes, grid, path, picture)
    NAME.EXT                 for every EXT of --formats (sdf, world,
                             building.yaml, nav2.yaml, route.geojson, dxf,
-                            3Dscene): as rpv-convert writes it
+                            3Dscene, segmentmap.gz): as rpv-convert writes it
 
 CONFIG (--config, one INI)
    [GRID]            resolution = 0.05 (metres per cell)
@@ -95,7 +95,7 @@ struct Args
 	S max_s{"", "max-seconds", "Override the vectorizer's max_seconds (>= 0; 0: no limit).", false, "", "S", cmd};
 	S max_cells{"", "max-cells", "Largest grid accepted, cells (width x height; default 100000000): keyframes whose grid would be larger (a fine resolution, a long maxDistanceInsertion) are bad input, rejected before the grid is allocated.", false, "", "N", cmd};
 	TCLAP::SwitchArg truncated{"", "accept-truncated", "Rawlogs: read a damaged or cut rawlog up to its last complete entry (and say how much was read) instead of rejecting it.", cmd, false};
-	S formats{"", "formats", "More outputs beside the standard set, by extension, comma separated: any of rpv-convert's, e.g. sdf,building.yaml,nav2.yaml,route.geojson,dxf,3Dscene.", false, "", "LIST", cmd};
+	S formats{"", "formats", "More outputs beside the standard set, by extension, comma separated: any of rpv-convert's, e.g. sdf,building.yaml,nav2.yaml,route.geojson,dxf,3Dscene,segmentmap.gz.", false, "", "LIST", cmd};
 	TCLAP::SwitchArg no_structure{"", "no-structure", "Segments only: no wall graph, doors, rooms or free space in the outputs.", cmd, false};
 	TCLAP::SwitchArg verbose{"", "verbose", "On errors, also print MRPT's whole message (call stack).", cmd, false};
 	TCLAP::SwitchArg quiet{"q", "quiet", "No progress or summary on stderr (errors remain).", cmd, false};
