@@ -26,8 +26,11 @@ target_include_directories(mrpt_rpv PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(mrpt_rpv PUBLIC cxx_std_17)
+# mrpt::maps only: mrpt-slam pulls mrpt-vision and with it ~120 more shared
+# libraries (OpenCV's highgui/videoio, Qt, ffmpeg, GStreamer), 0.25 s of
+# start-up in every program. What needs it is in mrpt_rpv_localization.
 target_link_libraries(mrpt_rpv
-  PUBLIC mrpt::maps mrpt::slam
+  PUBLIC mrpt::maps
   PRIVATE Threads::Threads ${OpenCV_LIBS})
 target_include_directories(mrpt_rpv SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 set_target_properties(mrpt_rpv PROPERTIES
@@ -43,11 +46,21 @@ add_subdirectory(align)     # scan matching and map merging against segments
 add_subdirectory(structure) # walls on shared vertices, doors, rooms, free space
 add_subdirectory(maps)      # the vector map as an MRPT CMetricMap (CSegmentMap)
 add_subdirectory(api)       # the one call: vectorize(), Options, Result, evaluateQuality()
+# Particle-filter localization on any CMetricMap (MRPT's mrpt-slam).
+add_library(mrpt_rpv_localization maps/src/localization.cpp)
+add_library(mrpt_rpv::localization ALIAS mrpt_rpv_localization)
+set_target_properties(mrpt_rpv_localization PROPERTIES
+  EXPORT_NAME localization
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_link_libraries(mrpt_rpv_localization PUBLIC mrpt_rpv::mrpt_rpv mrpt::slam)
+target_include_directories(mrpt_rpv_localization PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/src)
+rpv_set_warnings(mrpt_rpv_localization)
 # The I/O library: map loaders, vector-map readers and writers, atomic files.
 add_subdirectory(io)
 
 # --- install + package config (find_package(mrpt_rpv)) ---------------------
-install(TARGETS mrpt_rpv EXPORT mrpt_rpv-targets
+install(TARGETS mrpt_rpv mrpt_rpv_localization EXPORT mrpt_rpv-targets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

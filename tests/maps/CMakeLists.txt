@@ -1,6 +1,6 @@
 # Tests of CSegmentMap (issue 15): the vector map as an MRPT CMetricMap.
 add_executable(segment_map_test segment_map_test.cpp)
-target_link_libraries(segment_map_test PRIVATE mrpt_rpv::mrpt_rpv GTest::gtest_main Threads::Threads)
+target_link_libraries(segment_map_test PRIVATE mrpt_rpv::localization GTest::gtest_main Threads::Threads)
 rpv_set_warnings(segment_map_test)
 gtest_discover_tests(segment_map_test TEST_PREFIX "maps." DISCOVERY_TIMEOUT 60)
 
@@ -21,7 +21,7 @@ endif()
 if(RPV_BUILD_BENCH)
   find_package(mrpt-tclap REQUIRED)
   add_executable(rpv-bench-localize bench/bench_localize.cpp)
-  target_link_libraries(rpv-bench-localize PRIVATE rpv_synth mrpt_rpv::io mrpt::tclap)
+  target_link_libraries(rpv-bench-localize PRIVATE rpv_synth mrpt_rpv::io mrpt_rpv::localization mrpt::tclap)
   target_compile_definitions(rpv-bench-localize PRIVATE RPV_SHARE_DIR="${PROJECT_SOURCE_DIR}/share")
   rpv_set_warnings(rpv-bench-localize)
 endif()

@@ -3,7 +3,8 @@
 # subprocesses.
 foreach(t matching_test merging_test)
   add_executable(${t} ${t}.cpp)
-  target_link_libraries(${t} PRIVATE mrpt_rpv::mrpt_rpv GTest::gtest_main Threads::Threads)
+  # mrpt::slam: matching_test compares with MRPT's CICP.
+  target_link_libraries(${t} PRIVATE mrpt_rpv::mrpt_rpv mrpt::slam GTest::gtest_main Threads::Threads)
   rpv_set_warnings(${t})
   gtest_discover_tests(${t} TEST_PREFIX "matching." DISCOVERY_TIMEOUT 60)
 endforeach()
@@ -12,7 +13,7 @@ endforeach()
 if(TARGET rpv-slam-post AND TARGET rpv-match AND TARGET rpv-merge AND TARGET rpv-localize)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(matching_apps_test apps_test.cpp)
-  target_link_libraries(matching_apps_test PRIVATE mrpt_rpv::io nlohmann_json::nlohmann_json
+  target_link_libraries(matching_apps_test PRIVATE mrpt_rpv::io mrpt_rpv::localization nlohmann_json::nlohmann_json
     GTest::gtest_main Threads::Threads)
   target_compile_definitions(matching_apps_test PRIVATE
     RPV_SHARE_DIR="${PROJECT_SOURCE_DIR}/share"
