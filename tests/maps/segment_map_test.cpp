@@ -454,6 +454,16 @@ TEST(SegmentMap, TheLikelihoodFieldIsTheFormulaOfItsOptions)
 		}
 	mrpt::maps::CSimplePointsMap none;
 	EXPECT_EQ(m.computeLikelihoodField(none, {}), -100);
+	// Far away and absurd poses: every point at the capped distance.
+	m.likelihoodOptions.LF_useSquareDist = false;
+	m.likelihoodOptions.LF_alternateAverageMethod = false;
+	mrpt::maps::CSimplePointsMap one;
+	one.insertPoint(0.5f, 0.0f);
+	const auto& o = m.likelihoodOptions;
+	const double far = std::log(o.LF_zRandom / o.LF_maxRange +
+								o.LF_zHit * std::exp(-0.5 * o.LF_maxCorrsDistance * o.LF_maxCorrsDistance / (o.LF_stdHit * o.LF_stdHit)));
+	for (const double x : {1e6, -1e6, 1e30, -1e30})
+		EXPECT_NEAR(m.computeLikelihoodField(one, mrpt::poses::CPose2D(x, x, 0)), far, 1e-5) << x;
 }
 
 TEST(SegmentMap, TheLikelihoodFieldAgreesWithBruteForceOnARandomMap)

@@ -194,6 +194,7 @@ struct LikelihoodIndex
 	double cap = 0;	 //!< the LF_maxCorrsDistance it was built for
 	double x0 = 0, y0 = 0, cell = 1;
 	float inv_cell = 1, cap2 = 0;
+	float width_m = 0, height_m = 0;  //!< w * cell, h * cell
 	int w = 0, h = 0;
 	std::vector<uint32_t> start;  //!< bucket k: segs[ids[start[k] .. start[k+1])]
 	std::vector<uint32_t> ids;
@@ -205,8 +206,11 @@ struct LikelihoodIndex
 	/** d2() of a point given relative to the corner (x0, y0). */
 	float d2Local(float fx, float fy) const
 	{
-		const int cx = static_cast<int>(fx * inv_cell), cy = static_cast<int>(fy * inv_cell);
-		if (fx < 0 || fy < 0 || cx >= w || cy >= h) return cap2;
+		// Outside the grid (or NaN): checked before the conversion to int,
+		// which is undefined for values out of its range.
+		if (!(fx >= 0.0f && fy >= 0.0f && fx < width_m && fy < height_m)) return cap2;
+		const int cx = std::min(w - 1, static_cast<int>(fx * inv_cell));
+		const int cy = std::min(h - 1, static_cast<int>(fy * inv_cell));
 		const size_t k = static_cast<size_t>(cy) * static_cast<size_t>(w) + static_cast<size_t>(cx);
 		float best = cap2;
 		for (uint32_t i = start[k]; i < start[k + 1]; i++)
@@ -327,6 +331,8 @@ std::shared_ptr<detail::LikelihoodIndex> buildLikelihoodIndex(const std::vector<
 	ix->inv_cell = static_cast<float>(1.0 / cell);
 	ix->w = static_cast<int>(std::floor((x1 - x0) / cell)) + 1;
 	ix->h = static_cast<int>(std::floor((y1 - y0) / cell)) + 1;
+	ix->width_m = static_cast<float>(ix->w * cell);
+	ix->height_m = static_cast<float>(ix->h * cell);
 	const size_t nb = static_cast<size_t>(ix->w) * static_cast<size_t>(ix->h);
 	// A segment goes into every bucket whose square comes within cap of it.
 	auto forEachBucket = [&](const TSegment2D& sg, auto&& f) {
